@@ -1,0 +1,25 @@
+# Defaults of the adjust_grasp nodelet (all also in dynamic_reconfigure, cfg/AdjustGrasp.cfg).
+# Weights: the paper's [-0.01, -0.3, -0.1, 10, 1, 1, 1].
+w_point_cost: -0.01
+w_normals: -0.3
+w_symmetry: -0.1
+w_centroid_error: 10.0
+w_collision_count: 1.0
+w_translation_cost: 1.0
+w_rotation_cost: 1.0
+# Search: m = 5, c = 0.03 m, +-45 deg, n = 2, p = 5, 25 steps, t = 0.002 m, r = 0.05 rad.
+grid_size: 5
+grid_cell: 0.03
+coarse_steps: 2
+deep_candidates: 5
+max_deep_steps: 25
+translation_step: 0.002
+rotation_step: 0.05
+min_space_points: 15      # design notes: "at least 15 points in the space box for a good grasp"
+max_collision_points: 0
+# Cloud: 3 mm voxels, 5 mm table margin, clouds older than 2 s are stale.
+voxel_size: 0.003
+table_margin: 0.005
+max_cloud_age: 2.0
+tf_timeout: 0.2
+max_markers: 5

@@ -1,0 +1,99 @@
+/**
+ * @file grasp_search.h
+ * @brief Global and local grasp search (paper section 4, Algorithm 1).
+ */
+#pragma once
+
+#include "grasp_adjust/grasp_evaluator.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace grasp_adjust {
+
+enum class SearchMode { kGlobal = 0, kLocal = 1, kSinglePose = 2 };
+
+/// Search parameters; defaults are the paper's (n = 2, t = 0.002 m, r = 0.05 rad, p <= 5, 25 steps, 5 x 5 grid of
+/// 0.03 m cells at 0 and +-45 deg).
+struct SearchParams {
+  int grid_size = 5;                  ///< m: global grid is m x m start poses
+  double grid_cell = 0.03;            ///< c, m
+  double rotation_offset = M_PI / 4;  ///< rad, yaw offsets of the extra start poses (+-)
+  int coarse_steps = 2;               ///< n
+  int deep_candidates = 5;            ///< p
+  int max_deep_steps = 25;
+  double translation_step = 0.002;  ///< t, m
+  double rotation_step = 0.05;      ///< r, rad
+  double min_improvement = 1e-9;    ///< a probe must lower the cost by more than this to be taken
+  /// Viability of a result: at least this many points in the space box and in the target box, at most this many
+  /// collision points, and no table penetration.
+  unsigned min_space_points = 15;
+  unsigned min_target_points = 1;
+  unsigned max_collision_points = 0;
+  /// Results closer than this (m and rad) to a better one are dropped as duplicates.
+  double duplicate_translation = 0.002;
+  double duplicate_yaw = 0.02;
+};
+
+/// One result pose.
+struct GraspResult {
+  PoseOffset offset;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< world_from_gripper
+  Features features;
+  double cost = 0;
+  bool viable = false;
+};
+
+/// Progress report for feedback and preemption.
+struct SearchProgress {
+  enum Stage { kCandidates = 1, kCoarse = 2, kDeep = 3 } stage = kCandidates;
+  size_t evaluations = 0;
+  double best_cost = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Everything a search returns.
+struct SearchOutcome {
+  std::vector<GraspResult> results;  ///< viable poses, best first (SINGLE_POSE: the one pose, viable or not)
+  size_t candidates = 0;             ///< start poses generated
+  size_t candidates_touching = 0;    ///< start poses with points in some box
+  size_t evaluations = 0;
+  bool cancelled = false;
+};
+
+/// Called between descent steps; return false to stop the search (preemption).
+using ProgressCallback = std::function<bool(const SearchProgress&)>;
+
+/// World directions (unit) spanned by the global grid: the two world axes across the approach Gx.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> gridAxes(const Eigen::Isometry3d& intended);
+
+/// Start poses of a search, as offsets from the intended pose.
+std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, const SearchParams& params);
+
+/// Validates parameters; empty if fine, otherwise the first problem.
+std::string validate(const SearchParams& params);
+
+/**
+ * @brief Runs Algorithm 1: start poses, pruning of those touching no point, n coarse descent steps on each, then deep
+ * descent of the best p, returning the viable results sorted by cost.
+ */
+SearchOutcome search(GraspEvaluator& evaluator, SearchMode mode, const SearchParams& params,
+                     const ProgressCallback& progress = {});
+
+/// One coordinate-descent step from @p current: each dimension (x, y, z, yaw) in turn, the probes at +-1 and
+/// +-2 steps, keeping the best. Returns true if the cost went down.
+bool descentStep(GraspEvaluator& evaluator, const SearchParams& params, GraspResult& current);
+
+/// Whether a result passes the viability test of @p params.
+bool isViable(const Features& f, const SearchParams& params);
+
+}  // namespace grasp_adjust
+
+namespace grasp_adjust {
+/**
+ * @brief World region that any box of the model can reach during a search: the start pivots grown by the model's
+ * radius about the pivot plus the longest descent travel. Points outside it cannot change a result, so cropping
+ * to it is exact.
+ */
+Region searchRegion(SearchMode mode, const PoseFrame& frame, const GripperModel& model, const SearchParams& params);
+}  // namespace grasp_adjust

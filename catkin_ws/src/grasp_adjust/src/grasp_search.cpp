@@ -1,0 +1,183 @@
+#include "grasp_adjust/grasp_search.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace grasp_adjust {
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> gridAxes(const Eigen::Isometry3d& intended) {
+  const Eigen::Vector3d approach = intended.linear().col(0);
+  // Mostly vertical approach (top grasp): the grid lies on the table plane. Otherwise (side grasp) it spans the
+  // horizontal direction across the approach and the vertical.
+  if (std::abs(approach.z()) > std::sqrt(0.5)) return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
+  Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(approach);
+  across.normalize();
+  return {across, Eigen::Vector3d::UnitZ()};
+}
+
+std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, const SearchParams& params) {
+  std::vector<PoseOffset> out;
+  const double yaws[3] = {0.0, params.rotation_offset, -params.rotation_offset};
+  if (mode == SearchMode::kSinglePose) {
+    out.emplace_back();
+    return out;
+  }
+  if (mode == SearchMode::kLocal) {
+    for (double yaw : yaws) {
+      PoseOffset s;
+      s.yaw = yaw;
+      out.push_back(s);
+    }
+    return out;
+  }
+  const auto axes = gridAxes(frame.intended());
+  const double half = 0.5 * (params.grid_size - 1);
+  for (int i = 0; i < params.grid_size; ++i) {
+    for (int j = 0; j < params.grid_size; ++j) {
+      for (double yaw : yaws) {
+        PoseOffset s;
+        s.translation = (i - half) * params.grid_cell * axes.first + (j - half) * params.grid_cell * axes.second;
+        s.yaw = yaw;
+        out.push_back(s);
+      }
+    }
+  }
+  return out;
+}
+
+std::string validate(const SearchParams& p) {
+  if (p.grid_size < 1 || p.grid_size > 101) return "grid_size must be in 1..101";
+  if (!(p.grid_cell > 0 && p.grid_cell < 1)) return "grid_cell must be in (0, 1) m";
+  if (!(p.translation_step > 0 && p.translation_step < 0.1)) return "translation_step must be in (0, 0.1) m";
+  if (!(p.rotation_step > 0 && p.rotation_step < 1)) return "rotation_step must be in (0, 1) rad";
+  if (!(std::abs(p.rotation_offset) <= M_PI)) return "rotation_offset must be in [-pi, pi]";
+  if (p.coarse_steps < 0 || p.max_deep_steps < 0) return "step counts must not be negative";
+  if (p.deep_candidates < 1) return "deep_candidates must be at least 1";
+  return {};
+}
+
+bool isViable(const Features& f, const SearchParams& params) {
+  return f.space_points >= params.min_space_points && f.target_points >= params.min_target_points &&
+         f.collision_points <= params.max_collision_points && f.table_penetration <= 0.0;
+}
+
+namespace {
+GraspResult evaluateResult(GraspEvaluator& ev, const PoseOffset& s) {
+  GraspResult r;
+  r.offset = s;
+  r.features = ev.evaluate(s);
+  r.cost = ev.cost(r.features);
+  return r;
+}
+}  // namespace
+
+bool descentStep(GraspEvaluator& ev, const SearchParams& params, GraspResult& current) {
+  bool improved = false;
+  static constexpr int kProbes[4] = {-2, -1, 1, 2};
+  for (int dim = 0; dim < 4; ++dim) {
+    GraspResult best = current;
+    for (int k : kProbes) {
+      PoseOffset s = current.offset;
+      if (dim < 3) {
+        s.translation[dim] += k * params.translation_step;
+      } else {
+        s.yaw += k * params.rotation_step;
+      }
+      GraspResult probe = evaluateResult(ev, s);
+      if (probe.cost < best.cost - params.min_improvement) best = probe;
+    }
+    if (best.cost < current.cost - params.min_improvement) {
+      current = best;
+      improved = true;
+    }
+  }
+  return improved;
+}
+
+SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& params,
+                     const ProgressCallback& progress) {
+  SearchOutcome out;
+  SearchProgress prog;
+  const size_t evals_before = ev.evaluations();
+  auto report = [&](SearchProgress::Stage stage, double best) {
+    prog.stage = stage;
+    prog.evaluations = ev.evaluations() - evals_before;
+    if (std::isfinite(best) && !(best >= prog.best_cost)) prog.best_cost = best;
+    if (progress && !progress(prog)) out.cancelled = true;
+    return !out.cancelled;
+  };
+
+  const std::vector<PoseOffset> starts = startPoses(mode, ev.frame(), params);
+  out.candidates = starts.size();
+  if (mode == SearchMode::kSinglePose) {
+    GraspResult r = evaluateResult(ev, starts.front());
+    r.pose = ev.frame().pose(r.offset);
+    r.viable = isViable(r.features, params);
+    out.candidates_touching = r.features.touchesCloud() ? 1 : 0;
+    out.results.push_back(r);
+    out.evaluations = ev.evaluations() - evals_before;
+    return out;
+  }
+
+  std::vector<GraspResult> live;
+  for (const PoseOffset& s : starts) {
+    GraspResult r = evaluateResult(ev, s);
+    if (r.features.touchesCloud()) live.push_back(r);
+  }
+  out.candidates_touching = live.size();
+  if (!report(SearchProgress::kCandidates, std::numeric_limits<double>::quiet_NaN())) return out;
+
+  for (GraspResult& r : live) {
+    for (int i = 0; i < params.coarse_steps; ++i) {
+      if (!descentStep(ev, params, r)) break;
+    }
+    if (!report(SearchProgress::kCoarse, r.cost)) return out;
+  }
+  // Priority queue of the coarse results: only the best p go on to the deep descent.
+  std::sort(live.begin(), live.end(), [](const GraspResult& a, const GraspResult& b) { return a.cost < b.cost; });
+  if (live.size() > static_cast<size_t>(params.deep_candidates)) live.resize(params.deep_candidates);
+
+  std::vector<GraspResult> done;
+  for (GraspResult& r : live) {
+    for (int i = 0; i < params.max_deep_steps; ++i) {
+      if (!descentStep(ev, params, r)) break;
+      if (!report(SearchProgress::kDeep, r.cost)) return out;
+    }
+    r.pose = ev.frame().pose(r.offset);
+    r.viable = isViable(r.features, params);
+    done.push_back(r);
+    if (!report(SearchProgress::kDeep, r.cost)) return out;
+  }
+  std::sort(done.begin(), done.end(), [](const GraspResult& a, const GraspResult& b) { return a.cost < b.cost; });
+  for (const GraspResult& r : done) {
+    if (!r.viable) continue;
+    const bool duplicate = std::any_of(out.results.begin(), out.results.end(), [&](const GraspResult& kept) {
+      return (kept.offset.translation - r.offset.translation).norm() < params.duplicate_translation &&
+             std::abs(std::remainder(kept.offset.yaw - r.offset.yaw, 2 * M_PI)) < params.duplicate_yaw;
+    });
+    if (!duplicate) out.results.push_back(r);
+  }
+  out.evaluations = ev.evaluations() - evals_before;
+  return out;
+}
+
+}  // namespace grasp_adjust
+
+namespace grasp_adjust {
+Region searchRegion(SearchMode mode, const PoseFrame& frame, const GripperModel& model, const SearchParams& params) {
+  const int steps = mode == SearchMode::kSinglePose ? 0 : params.coarse_steps + params.max_deep_steps;
+  // Each step moves at most two steps along each dimension.
+  const double travel = 2.0 * steps * params.translation_step;
+  const double reach = model.radiusAbout(model.box(BoxId::kTarget).centre()) + travel + 1e-3;
+  Region region;
+  region.min.setConstant(std::numeric_limits<float>::infinity());
+  region.max = -region.min;
+  for (const PoseOffset& s : startPoses(mode, frame, params)) {
+    const Eigen::Vector3f pivot = (frame.pivotWorld() + s.translation).cast<float>();
+    const Eigen::Vector3f grow = Eigen::Vector3f::Constant(static_cast<float>(reach));
+    region.min = region.min.cwiseMin(pivot - grow);
+    region.max = region.max.cwiseMax(pivot + grow);
+  }
+  return region;
+}
+}  // namespace grasp_adjust

@@ -1,0 +1,279 @@
+#include "adjust_grasp_server.h"
+
+#include "ros_conversions.h"
+
+#include <pcl_conversions/pcl_conversions.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <cmath>
+
+namespace grasp_adjust {
+
+namespace {
+bool hasXyzFields(const sensor_msgs::PointCloud2& cloud) {
+  int found = 0;
+  for (const auto& f : cloud.fields) {
+    if ((f.name == "x" || f.name == "y" || f.name == "z") && f.datatype == sensor_msgs::PointField::FLOAT32) ++found;
+  }
+  return found == 3;
+}
+}  // namespace
+
+AdjustGraspServer::AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh),
+      pnh_(pnh),
+      tf_listener_(tf_buffer_, nh),
+      action_server_(nh, "adjust_grasp", [this](const AdjustGraspGoalConstPtr& g) { execute(g); }, false),
+      reconfigure_server_(pnh),
+      diagnostics_(nh, pnh) {
+  // Gravity-aligned frame in which the table height is given and yaw is searched (z up).
+  pnh_.param<std::string>("working_frame", working_frame_, "base_footprint");
+  pnh_.param("tf_timeout", tf_timeout_, 0.2);  // s to wait for a transform
+  pnh_.param("max_markers", max_markers_, 5);  // results drawn in ~markers
+  if (tf_timeout_ < 0 || !std::isfinite(tf_timeout_)) {
+    ROS_ERROR("~tf_timeout must be a non-negative number of seconds, not %f; using 0.2", tf_timeout_);
+    tf_timeout_ = 0.2;
+  }
+  std::string model_file;
+  pnh_.param<std::string>("gripper_model", model_file, "");  // YAML box model; empty: design-notes defaults
+  if (!model_file.empty()) {
+    try {
+      model_ = GripperModel::fromYamlFile(model_file);
+    } catch (const ModelError& e) {
+      ROS_ERROR("grasp_adjust: %s; keeping the default gripper model", e.what());
+    }
+  }
+  marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+  debug_cloud_pub_ = pnh_.advertise<sensor_msgs::PointCloud2>("debug_cloud", 1);
+  cloud_sub_ = nh_.subscribe("cloud_in", 1, &AdjustGraspServer::cloudCallback, this);
+  score_srv_ = nh_.advertiseService("score_grasp", &AdjustGraspServer::score, this);
+  reconfigure_server_.setCallback([this](AdjustGraspConfig& c, uint32_t level) { reconfigure(c, level); });
+
+  diagnostics_.setHardwareID("grasp_adjust");
+  diagnostics_.add("grasp adjustment", this, &AdjustGraspServer::diagnose);
+  diag_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.force_update(); });
+  action_server_.start();
+  ROS_INFO("grasp_adjust: serving %s in working frame '%s'", ros::names::resolve(nh_.getNamespace(), "adjust_grasp").c_str(),
+           working_frame_.c_str());
+}
+
+void AdjustGraspServer::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (clouds_received_ == 0) first_cloud_time_ = ros::Time::now();
+  ++clouds_received_;
+  latest_cloud_ = cloud;
+}
+
+void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
+  SearchParams s;
+  s.grid_size = c.grid_size;
+  s.grid_cell = c.grid_cell;
+  s.rotation_offset = c.rotation_offset;
+  s.coarse_steps = c.coarse_steps;
+  s.deep_candidates = c.deep_candidates;
+  s.max_deep_steps = c.max_deep_steps;
+  s.translation_step = c.translation_step;
+  s.rotation_step = c.rotation_step;
+  s.min_space_points = static_cast<unsigned>(c.min_space_points);
+  s.max_collision_points = static_cast<unsigned>(c.max_collision_points);
+  const std::string problem = validate(s);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!problem.empty()) {
+    ROS_ERROR("grasp_adjust: rejected search parameters (%s); keeping the previous ones", problem.c_str());
+    return;
+  }
+  search_params_ = s;
+  eval_params_.weights.w = {c.w_point_cost,       c.w_normals,          c.w_symmetry,     c.w_centroid_error,
+                            c.w_collision_count, c.w_translation_cost, c.w_rotation_cost};
+  // The fast evaluator's cache must cover the two-step probes of one descent step.
+  eval_params_.cache_translation = 4.0 * s.translation_step;
+  eval_params_.cache_yaw = 2.0 * s.rotation_step;
+  prepare_params_.voxel_size = c.voxel_size;
+  prepare_params_.table_margin = c.table_margin;
+  max_cloud_age_ = c.max_cloud_age;
+}
+
+void AdjustGraspServer::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!latest_cloud_) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no cloud received on " + cloud_sub_.getTopic());
+  } else {
+    const double age = (ros::Time::now() - latest_cloud_->header.stamp).toSec();
+    if (age > max_cloud_age_) {
+      stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "latest cloud is stale (%.1f s old)", age);
+    } else {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "ready");
+    }
+    stat.add("cloud age (s)", age);
+    const double span = (ros::Time::now() - first_cloud_time_).toSec();
+    stat.add("cloud rate (Hz)", span > 0 ? (clouds_received_ - 1) / span : 0.0);
+  }
+  stat.add("clouds received", clouds_received_);
+  stat.add("goals done", goals_done_);
+  stat.add("last search time (s)", last_search_time_);
+}
+
+AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& pose_msg,
+                                              const sensor_msgs::PointCloud2& goal_cloud, SearchMode mode,
+                                              bool has_table, double table_height, const ProgressCallback& progress) {
+  Job job;
+  auto fail = [&job](int32_t code, const std::string& message) {
+    job.code = code;
+    job.message = message;
+    return std::move(job);
+  };
+  SearchParams search_params;
+  PrepareParams prepare_params;
+  EvaluationParams eval_params;
+  double max_age;
+  sensor_msgs::PointCloud2ConstPtr cloud;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    search_params = search_params_;
+    prepare_params = prepare_params_;
+    eval_params = eval_params_;
+    max_age = max_cloud_age_;
+    cloud = latest_cloud_;
+  }
+  Eigen::Isometry3d pose_in;
+  const std::string pose_problem = poseFromMsg(pose_msg.pose, pose_in);
+  if (!pose_problem.empty()) return fail(AdjustGraspResult::INVALID_POSE, "intended pose: " + pose_problem);
+  if (has_table && !std::isfinite(table_height)) return fail(AdjustGraspResult::INVALID_GOAL, "table_height is not finite");
+
+  if (goal_cloud.width * goal_cloud.height > 0) {
+    // The goal's cloud is only read here; an aliasing pointer with a no-op deleter avoids copying it.
+    cloud = sensor_msgs::PointCloud2ConstPtr(&goal_cloud, [](const sensor_msgs::PointCloud2*) {});
+  } else if (!cloud) {
+    return fail(AdjustGraspResult::NO_CLOUD,
+                "no cloud in the goal and none received on " + cloud_sub_.getTopic() + "; is the camera running?");
+  } else {
+    const double age = (ros::Time::now() - cloud->header.stamp).toSec();
+    if (age > max_age) {
+      return fail(AdjustGraspResult::STALE_CLOUD, "latest cloud on " + cloud_sub_.getTopic() + " is " +
+                                                       std::to_string(age) + " s old (max_cloud_age " +
+                                                       std::to_string(max_age) + " s)");
+    }
+  }
+  if (!hasXyzFields(*cloud) || cloud->data.size() < static_cast<size_t>(cloud->row_step) * cloud->height) {
+    return fail(AdjustGraspResult::INVALID_GOAL, "cloud has no float32 x, y, z fields or its data is truncated");
+  }
+
+  Eigen::Isometry3d world_from_sensor, world_from_pose_frame;
+  try {
+    world_from_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(
+        working_frame_, cloud->header.frame_id, cloud->header.stamp, ros::Duration(tf_timeout_)));
+    world_from_pose_frame = tf2::transformToEigen(tf_buffer_.lookupTransform(
+        working_frame_, pose_msg.header.frame_id, pose_msg.header.stamp, ros::Duration(tf_timeout_)));
+  } catch (const tf2::TransformException& e) {
+    return fail(AdjustGraspResult::TF_ERROR, std::string("cannot transform to working frame '") + working_frame_ +
+                                                 "': " + e.what());
+  }
+
+  pcl::PointCloud<pcl::PointXYZ> sensor_cloud;
+  pcl::fromROSMsg(*cloud, sensor_cloud);
+  size_t finite = 0;
+  for (const auto& p : sensor_cloud) finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  if (finite == 0) {
+    return fail(AdjustGraspResult::EMPTY_CLOUD, "cloud has no finite points (" +
+                                                    std::to_string(sensor_cloud.size()) + " points, all NaN or empty)");
+  }
+
+  const PoseFrame frame(world_from_pose_frame * pose_in, model_.box(BoxId::kTarget).centre().cast<double>());
+  const PreparedCloud::Ptr prepared =
+      prepareCloud(sensor_cloud, world_from_sensor.cast<float>(), prepare_params, has_table, table_height,
+                   searchRegion(mode, frame, model_, search_params));
+  if (prepared->empty()) {
+    const PrepareStats& st = prepared->stats();
+    return fail(AdjustGraspResult::EMPTY_CLOUD,
+                "no points near the intended grasp: " + std::to_string(st.finite_points) + " finite, " +
+                    std::to_string(st.above_table) + " above the table, " + std::to_string(st.in_region) +
+                    " within reach of the search; check the pose, the table height and the cloud frame");
+  }
+  job.evaluator = std::make_unique<GraspEvaluator>(model_, prepared, frame, eval_params);
+  job.outcome = search(*job.evaluator, mode, search_params, progress);
+  if (job.outcome.cancelled) return fail(AdjustGraspResult::PREEMPTED, "preempted");
+  if (job.outcome.results.empty() || (mode != SearchMode::kSinglePose && !job.outcome.results.front().viable)) {
+    return fail(AdjustGraspResult::NO_VIABLE_GRASP,
+                "no viable grasp: " + std::to_string(job.outcome.candidates_touching) + " of " +
+                    std::to_string(job.outcome.candidates) +
+                    " start poses touch the cloud, and no descent ended with points in the hand and no collision");
+  }
+  return job;
+}
+
+void AdjustGraspServer::publishVisuals(const Job& job, const ros::Time& stamp) {
+  std::vector<GraspResult> shown = job.outcome.results;
+  if (shown.size() > static_cast<size_t>(std::max(0, max_markers_))) shown.resize(std::max(0, max_markers_));
+  marker_pub_.publish(resultMarkers(model_, shown, working_frame_, stamp));
+  if (debug_cloud_pub_.getNumSubscribers() > 0 && job.evaluator && !shown.empty()) {
+    debug_cloud_pub_.publish(boxPointsCloud(*job.evaluator, shown.front().offset, working_frame_, stamp));
+  }
+}
+
+void AdjustGraspServer::execute(const AdjustGraspGoalConstPtr& goal) {
+  const ros::WallTime start = ros::WallTime::now();
+  AdjustGraspResult result;
+  if (goal->mode > AdjustGraspGoal::SINGLE_POSE) {
+    result.error_code = AdjustGraspResult::INVALID_GOAL;
+    result.error_message = "unknown mode " + std::to_string(goal->mode) + " (GLOBAL_SEARCH 0, LOCAL_SEARCH 1, SINGLE_POSE 2)";
+    action_server_.setAborted(result, result.error_message);
+    return;
+  }
+  AdjustGraspFeedback feedback;
+  feedback.best_cost = std::numeric_limits<double>::quiet_NaN();
+  feedback.stage = AdjustGraspFeedback::STAGE_PREPARING;
+  action_server_.publishFeedback(feedback);
+  ros::WallTime last_feedback = start;
+  auto progress = [&](const SearchProgress& p) {
+    if (action_server_.isPreemptRequested() || !ros::ok()) return false;
+    const ros::WallTime now = ros::WallTime::now();
+    if ((now - last_feedback).toSec() > 0.05) {  // feedback at most 20 Hz; preemption is checked every step
+      feedback.stage = static_cast<uint8_t>(p.stage);
+      feedback.poses_evaluated = static_cast<uint32_t>(p.evaluations);
+      feedback.best_cost = p.best_cost;
+      action_server_.publishFeedback(feedback);
+      last_feedback = now;
+    }
+    return true;
+  };
+  Job job = run(goal->intended_pose, goal->cloud, static_cast<SearchMode>(goal->mode), goal->has_table,
+                goal->table_height, progress);
+  const ros::Time stamp = ros::Time::now();
+  result.error_code = job.code;
+  result.error_message = job.message;
+  result.poses_evaluated = static_cast<uint32_t>(job.outcome.evaluations);
+  result.search_time = (ros::WallTime::now() - start).toSec();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_search_time_ = result.search_time;
+    ++goals_done_;
+  }
+  if (job.code == AdjustGraspResult::SUCCESS) {
+    std::vector<GraspResult>& r = job.outcome.results;
+    if (goal->max_results > 0 && r.size() > goal->max_results) r.resize(goal->max_results);
+    for (const GraspResult& g : r) result.grasps.push_back(candidateToMsg(g, g.cost, working_frame_, stamp));
+    publishVisuals(job, stamp);
+    action_server_.setSucceeded(result);
+  } else if (job.code == AdjustGraspResult::PREEMPTED) {
+    action_server_.setPreempted(result, job.message);
+  } else {
+    ROS_WARN_THROTTLE(1.0, "grasp_adjust: goal aborted: %s", job.message.c_str());
+    action_server_.setAborted(result, job.message);
+  }
+}
+
+bool AdjustGraspServer::score(ScoreGrasp::Request& req, ScoreGrasp::Response& res) {
+  Job job = run(req.pose, req.cloud, SearchMode::kSinglePose, req.has_table, req.table_height, {});
+  res.error_code = job.code;
+  res.error_message = job.message;
+  if (job.code == AdjustGraspResult::SUCCESS) {
+    const GraspResult& g = job.outcome.results.front();
+    res.grasp = candidateToMsg(g, g.cost, working_frame_, ros::Time::now());
+    publishVisuals(job, ros::Time::now());
+  } else {
+    ROS_WARN_THROTTLE(1.0, "grasp_adjust: score_grasp failed: %s", job.message.c_str());
+  }
+  return true;  // errors travel in the response, so callers see the message
+}
+
+}  // namespace grasp_adjust

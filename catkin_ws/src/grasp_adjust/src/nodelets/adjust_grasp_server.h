@@ -1,0 +1,84 @@
+/**
+ * @file adjust_grasp_server.h
+ * @brief ROS layer of grasp_adjust: AdjustGrasp action, ScoreGrasp service, markers, diagnostics.
+ */
+#pragma once
+
+#include "grasp_adjust/AdjustGraspAction.h"
+#include "grasp_adjust/AdjustGraspConfig.h"
+#include "grasp_adjust/ScoreGrasp.h"
+#include "grasp_adjust/grasp_search.h"
+
+#include <actionlib/server/simple_action_server.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+
+namespace grasp_adjust {
+
+/**
+ * @brief Serves grasp adjustment on the latest cloud of `cloud_in` (or the goal's own cloud).
+ *
+ * Topics (relative to nh): sub `cloud_in`; action `adjust_grasp`; service `score_grasp`; pub `~markers`,
+ * `~debug_cloud`. The cloud subscription is not lazy: goals need the latest cloud at once, so it is kept as a
+ * ConstPtr (no copy) from start-up.
+ */
+class AdjustGraspServer {
+ public:
+  AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  /// Outcome of the shared goal/service path: an error code of AdjustGraspResult and the search outcome.
+  struct Job {
+    int32_t code = AdjustGraspResult::SUCCESS;
+    std::string message;
+    SearchOutcome outcome;
+    std::unique_ptr<GraspEvaluator> evaluator;
+  };
+
+  void cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud);
+  void execute(const AdjustGraspGoalConstPtr& goal);
+  bool score(ScoreGrasp::Request& req, ScoreGrasp::Response& res);
+  void reconfigure(AdjustGraspConfig& config, uint32_t level);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
+  /// Validates input, transforms, prepares and searches. @p progress may be empty.
+  Job run(const geometry_msgs::PoseStamped& pose, const sensor_msgs::PointCloud2& goal_cloud, SearchMode mode,
+          bool has_table, double table_height, const ProgressCallback& progress);
+  void publishVisuals(const Job& job, const ros::Time& stamp);
+
+  ros::NodeHandle nh_, pnh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Subscriber cloud_sub_;
+  ros::Publisher marker_pub_, debug_cloud_pub_;
+  ros::ServiceServer score_srv_;
+  ros::Timer diag_timer_;
+  actionlib::SimpleActionServer<AdjustGraspAction> action_server_;
+  dynamic_reconfigure::Server<AdjustGraspConfig> reconfigure_server_;
+  diagnostic_updater::Updater diagnostics_;
+
+  std::string working_frame_;
+  double tf_timeout_ = 0.2;
+  int max_markers_ = 5;
+  GripperModel model_;
+
+  std::mutex mutex_;  // guards the parameters and the latest cloud below
+  SearchParams search_params_;
+  PrepareParams prepare_params_;
+  EvaluationParams eval_params_;
+  double max_cloud_age_ = 2.0;
+  sensor_msgs::PointCloud2ConstPtr latest_cloud_;
+  size_t clouds_received_ = 0;
+  ros::Time first_cloud_time_;
+  double last_search_time_ = 0;
+  size_t goals_done_ = 0;
+};
+
+}  // namespace grasp_adjust

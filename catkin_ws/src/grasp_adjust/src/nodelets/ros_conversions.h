@@ -1,0 +1,35 @@
+/**
+ * @file ros_conversions.h
+ * @brief Conversions between the grasp_adjust core and its ROS messages, shared by the server and its tools.
+ */
+#pragma once
+
+#include "grasp_adjust/GraspCandidate.h"
+#include "grasp_adjust/grasp_search.h"
+
+#include <geometry_msgs/Pose.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+#include <vector>
+
+namespace grasp_adjust {
+
+/// Converts a pose message; returns an empty string on success or what is wrong (non-finite values, a quaternion
+/// whose norm differs from 1 by more than @p tolerance).
+std::string poseFromMsg(const geometry_msgs::Pose& msg, Eigen::Isometry3d& out, double tolerance = 1e-3);
+
+/// Fills a candidate message (pose in @p frame_id at @p stamp).
+GraspCandidate candidateToMsg(const GraspResult& r, double cost, const std::string& frame_id, const ros::Time& stamp);
+
+/// Box model drawn at the given poses (one namespace per result rank), coloured from green (best) to red (worst).
+visualization_msgs::MarkerArray resultMarkers(const GripperModel& model, const std::vector<GraspResult>& results,
+                                              const std::string& frame_id, const ros::Time& stamp);
+
+/// Points of the prepared cloud inside the boxes of @p pose, coloured by box (target green, space cyan, palm and
+/// fingers red).
+sensor_msgs::PointCloud2 boxPointsCloud(const GraspEvaluator& evaluator, const PoseOffset& pose,
+                                        const std::string& frame_id, const ros::Time& stamp);
+
+}  // namespace grasp_adjust

@@ -1,0 +1,179 @@
+#include "grasp_adjust/grasp_evaluator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace grasp_adjust;
+
+namespace {
+
+pcl::PointNormal makePoint(float x, float y, float z, Eigen::Vector3f n) {
+  pcl::PointNormal p;
+  p.x = x;
+  p.y = y;
+  p.z = z;
+  n.normalize();
+  p.normal_x = n.x();
+  p.normal_y = n.y();
+  p.normal_z = n.z();
+  return p;
+}
+
+PreparedCloud::Ptr rawCloud(const pcl::PointCloud<pcl::PointNormal>& c, bool has_table = false, double table = 0) {
+  PrepareParams p;
+  p.voxel_size = 0.0;  // keep every point: hand-computed values count them
+  p.table_margin = 0.0;
+  return std::make_shared<const PreparedCloud>(c, p, has_table, table, Region());
+}
+
+/// The hand-computed example: G = world, a point set with known boxes and normals.
+pcl::PointCloud<pcl::PointNormal> handExample() {
+  pcl::PointCloud<pcl::PointNormal> c;
+  c.push_back(makePoint(0.16f, 0.01f, 0.005f, {0, 1, 0}));       // target, theta = 0 -> 1
+  c.push_back(makePoint(0.16f, -0.01f, -0.005f, {0, 1, 1}));     // target, theta = 45 deg -> 0
+  c.push_back(makePoint(0.18f, 0.03f, 0.01f, {1, 0, 0}));        // space only
+  c.push_back(makePoint(0.15f, -0.03f, 0.009f, {1, 0, 0}));      // space only
+  c.push_back(makePoint(0.15f, 0.03f, -0.009f, {1, 0, 0}));      // space only
+  c.push_back(makePoint(0.10f, 0.0f, 0.0f, {1, 0, 0}));          // palm
+  c.push_back(makePoint(0.16f, 0.05f, 0.0f, {1, 0, 0}));         // left finger
+  c.push_back(makePoint(1.0f, 1.0f, 1.0f, {1, 0, 0}));           // far away
+  pcl::PointNormal nan_point = makePoint(0.16f, 0.f, 0.f, {0, 1, 0});
+  nan_point.x = std::numeric_limits<float>::quiet_NaN();
+  c.push_back(nan_point);                                         // dropped by preparation
+  return c;
+}
+
+}  // namespace
+
+TEST(Features, HandComputedValues) {
+  GraspEvaluator ev(GripperModel(), rawCloud(handExample()), PoseFrame(Eigen::Isometry3d::Identity(), {0.16, 0, 0}),
+                    EvaluationParams());
+  const Features f = ev.evaluate(PoseOffset());
+  EXPECT_EQ(f.target_points, 2u);
+  EXPECT_EQ(f.space_points, 5u);
+  EXPECT_EQ(f.collision_points, 2u);
+  EXPECT_NEAR(f.value[kPointCost], std::pow(2.0, 0.25), 1e-12);
+  EXPECT_NEAR(f.value[kNormals], 1.0, 1e-6);
+  // Quadrants (y >= 0, z >= 0): q0 = 1, q1 = 1, q2 = 1, q3 = 2 -> 1/2 * min(5, 20).
+  EXPECT_NEAR(f.value[kSymmetry], 2.5, 1e-12);
+  // Centroid (0.16, 0.006, 0.002) against the palm front centre (0.138, 0, 0).
+  EXPECT_NEAR(f.value[kCentroidError], std::sqrt(0.022 * 0.022 + 0.006 * 0.006 + 0.002 * 0.002), 1e-6);
+  EXPECT_DOUBLE_EQ(f.value[kCollisionCount], 2.0);
+  EXPECT_DOUBLE_EQ(f.value[kTranslationCost], 0.0);
+  EXPECT_DOUBLE_EQ(f.value[kRotationCost], 0.0);
+  EXPECT_NEAR(f.opening, 2 * 0.03 + 0.02, 1e-6);
+  const FeatureWeights w;
+  EXPECT_NEAR(ev.cost(f),
+              -0.01 * std::pow(2.0, 0.25) - 0.3 * 1.0 - 0.1 * 2.5 + 10 * f.value[kCentroidError] + 2.0, 1e-9);
+  EXPECT_EQ(ev.evaluateBruteForce(PoseOffset()).value, f.value);
+}
+
+TEST(Features, TranslationAndRotationCosts) {
+  GraspEvaluator ev(GripperModel(), rawCloud(handExample()), PoseFrame(Eigen::Isometry3d::Identity(), {0.16, 0, 0}),
+                    EvaluationParams());
+  PoseOffset s;
+  s.translation = Eigen::Vector3d(0.01, -0.02, 0.0);
+  s.yaw = -0.3;
+  const Features f = ev.evaluate(s);
+  EXPECT_NEAR(f.value[kTranslationCost], 0.0005, 1e-12);
+  EXPECT_NEAR(f.value[kRotationCost], std::pow(0.3 / M_PI_2, 10), 1e-15);
+  s.yaw = M_PI_2;
+  EXPECT_NEAR(ev.evaluate(s).value[kRotationCost], 1.0, 1e-12);
+  s.yaw = 2 * M_PI;  // a full turn is no rotation
+  EXPECT_NEAR(ev.evaluate(s).value[kRotationCost], 0.0, 1e-12);
+}
+
+TEST(Features, EmptyHandAndTablePenetration) {
+  pcl::PointCloud<pcl::PointNormal> far;
+  far.push_back(makePoint(5.f, 5.f, 5.f, {0, 0, 1}));
+  // Gripper G = world: the palm reaches down to z = -0.026, the fingers to -0.0115; table at z = 0.
+  GraspEvaluator ev(GripperModel(), rawCloud(far, true, 0.0), PoseFrame(Eigen::Isometry3d::Identity(), {0.16, 0, 0}),
+                    EvaluationParams());
+  const Features f = ev.evaluate(PoseOffset());
+  EXPECT_FALSE(f.touchesCloud());
+  EXPECT_DOUBLE_EQ(f.value[kPointCost], 0.0);
+  EXPECT_DOUBLE_EQ(f.value[kSymmetry], 0.0);
+  EXPECT_NEAR(f.value[kCentroidError], 0.185 - 0.138, 1e-6);  // as if the object sat at the fingertips
+  EXPECT_NEAR(f.table_penetration, 0.026, 1e-6);
+  EXPECT_NEAR(f.value[kCollisionCount], 10.0 * 26.0, 1e-3);
+  PoseOffset up;
+  up.translation.z() = 0.03;
+  EXPECT_DOUBLE_EQ(ev.evaluate(up).table_penetration, 0.0);
+}
+
+namespace {
+/// Points on a 1 mm lattice offset by 0.25 mm: at least 0.25 mm from every box face (all faces lie on 0.5 mm),
+/// so float rounding of a transform never moves a point across a face.
+pcl::PointCloud<pcl::PointNormal> latticeCloud(unsigned seed, int n) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> ix(20, 200), iy(-90, 90), iz(-40, 40);
+  std::normal_distribution<float> nd;
+  pcl::PointCloud<pcl::PointNormal> c;
+  for (int i = 0; i < n; ++i) {
+    c.push_back(makePoint(ix(rng) * 1e-3f + 2.5e-4f, iy(rng) * 1e-3f + 2.5e-4f, iz(rng) * 1e-3f + 2.5e-4f,
+                          Eigen::Vector3f(nd(rng), nd(rng), nd(rng))));
+  }
+  return c;
+}
+}  // namespace
+
+TEST(Features, InvariantUnderMovingCloudAndPoseTogether) {
+  const pcl::PointCloud<pcl::PointNormal> base = latticeCloud(7, 4000);
+  GraspEvaluator ev0(GripperModel(), rawCloud(base), PoseFrame(Eigen::Isometry3d::Identity(), {0.16, 0, 0}),
+                     EvaluationParams());
+  const Features f0 = ev0.evaluate(PoseOffset());
+  ASSERT_GT(f0.target_points, 10u);
+  ASSERT_GT(f0.collision_points, 10u);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    t.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    pcl::PointCloud<pcl::PointNormal> moved = base;
+    for (auto& p : moved) {
+      const Eigen::Vector3d q = t * Eigen::Vector3d(p.x, p.y, p.z);
+      const Eigen::Vector3d n = t.linear() * Eigen::Vector3d(p.normal_x, p.normal_y, p.normal_z);
+      p = makePoint(float(q.x()), float(q.y()), float(q.z()), n.cast<float>());
+    }
+    GraspEvaluator ev(GripperModel(), rawCloud(moved), PoseFrame(t, {0.16, 0, 0}), EvaluationParams());
+    const Features f = ev.evaluate(PoseOffset());
+    EXPECT_EQ(f.target_points, f0.target_points);
+    EXPECT_EQ(f.space_points, f0.space_points);
+    EXPECT_EQ(f.collision_points, f0.collision_points);
+    for (int i = 0; i < kNumFeatures; ++i) EXPECT_NEAR(f.value[i], f0.value[i], 1e-4) << "feature " << i;
+  }
+}
+
+TEST(Features, FastEvaluatorEqualsBruteForceOnRandomClouds) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-0.25f, 0.25f);
+  std::normal_distribution<float> nd;
+  std::uniform_real_distribution<double> step(-1, 1);
+  for (int cloud_seed = 0; cloud_seed < 3; ++cloud_seed) {
+    pcl::PointCloud<pcl::PointNormal> c;
+    for (int i = 0; i < 20000; ++i) {
+      c.push_back(makePoint(u(rng) + 0.16f, u(rng), u(rng), Eigen::Vector3f(nd(rng), nd(rng), nd(rng))));
+    }
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(0.4 * cloud_seed, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    GraspEvaluator ev(GripperModel(), rawCloud(c), PoseFrame(pose, {0.16, 0, 0}), EvaluationParams());
+    PoseOffset s;
+    for (int k = 0; k < 300; ++k) {
+      // A random walk of the size of descent probes, so the cache is both reused and rebuilt.
+      s.translation += 0.004 * Eigen::Vector3d(step(rng), step(rng), step(rng));
+      if (k % 10 == 0) s.yaw += 0.06 * step(rng);
+      const Features fast = ev.evaluate(s);
+      const Features slow = ev.evaluateBruteForce(s);
+      ASSERT_EQ(fast.target_points, slow.target_points) << k;
+      ASSERT_EQ(fast.space_points, slow.space_points) << k;
+      ASSERT_EQ(fast.collision_points, slow.collision_points) << k;
+      ASSERT_EQ(fast.value, slow.value) << k;
+      ASSERT_EQ(fast.opening, slow.opening) << k;
+    }
+    EXPECT_GT(ev.cacheRebuilds(), 10u);
+    EXPECT_LT(ev.cacheRebuilds(), 300u);
+  }
+}

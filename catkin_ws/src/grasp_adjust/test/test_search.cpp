@@ -1,0 +1,222 @@
+#include "grasp_adjust/grasp_search.h"
+
+#include "synthetic_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace grasp_adjust;
+using grasp_adjust::testing::boxOnTable;
+using grasp_adjust::testing::cylinderOnTable;
+using grasp_adjust::testing::Scene;
+
+namespace {
+
+const Eigen::Vector3d kPivotG(0.16, 0, 0);  // target box centre
+
+/// Top grasp: Gx straight down, Gy at @p yaw in the table plane, the target centre at @p pivot.
+Eigen::Isometry3d topGrasp(const Eigen::Vector3d& pivot, double yaw) {
+  Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d gx(0, 0, -1), gy(std::cos(yaw), std::sin(yaw), 0);
+  g.linear().col(0) = gx;
+  g.linear().col(1) = gy;
+  g.linear().col(2) = gx.cross(gy);
+  g.translation() = pivot - g.linear() * kPivotG;
+  return g;
+}
+
+/// Side grasp: Gx horizontal at @p heading, Gz up... (Gy horizontal across).
+Eigen::Isometry3d sideGrasp(const Eigen::Vector3d& pivot, double heading) {
+  Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d gx(std::cos(heading), std::sin(heading), 0), gz(0, 0, 1);
+  g.linear().col(0) = gx;
+  g.linear().col(1) = gz.cross(gx);
+  g.linear().col(2) = gz;
+  g.translation() = pivot - g.linear() * kPivotG;
+  return g;
+}
+
+struct SearchRun {
+  SearchOutcome outcome;
+  PreparedCloud::Ptr cloud;
+};
+
+/// Renders the scene from a camera at the gripper origin looking along Gx (as the gripper camera does), prepares the
+/// cloud and runs a search.
+SearchRun runSearch(const Scene& scene, const Eigen::Isometry3d& intended, SearchMode mode,
+              const SearchParams& params = SearchParams()) {
+  const GripperModel model;
+  const PoseFrame frame(intended, kPivotG);
+  const Eigen::Isometry3d camera =
+      grasp_adjust::testing::lookAt(intended.translation(), intended * Eigen::Vector3d(1, 0, 0),
+                                    intended.linear().col(1));
+  const auto sensor = grasp_adjust::testing::renderCloud(scene, camera, 320, 240, 160.0, 1.0, 0.0005, 5);
+  SearchRun run;
+  run.cloud = prepareCloud(sensor, camera.cast<float>(), PrepareParams(), scene.has_table, scene.table_height,
+                           searchRegion(mode, frame, model, params));
+  GraspEvaluator ev(model, run.cloud, frame, EvaluationParams());
+  run.outcome = search(ev, mode, params);
+  return run;
+}
+
+double yawOfGy(const Eigen::Isometry3d& pose) { return std::atan2(pose.linear()(1, 1), pose.linear()(0, 1)); }
+
+/// Angle between two grasp yaws, folding the gripper's 180-degree symmetry.
+double yawError(double a, double b) { return std::abs(std::remainder(a - b, M_PI)); }
+
+}  // namespace
+
+TEST(Search, StartPosesFollowThePaper) {
+  const PoseFrame top(topGrasp({0, 0, 0.1}, 0), kPivotG);
+  const SearchParams p;
+  EXPECT_EQ(startPoses(SearchMode::kLocal, top, p).size(), 3u);
+  const auto global = startPoses(SearchMode::kGlobal, top, p);
+  ASSERT_EQ(global.size(), 75u);
+  double max_xy = 0;
+  for (const auto& s : global) {
+    EXPECT_NEAR(s.translation.z(), 0.0, 1e-12);  // top grasp: grid on the table plane
+    max_xy = std::max(max_xy, s.translation.head<2>().cwiseAbs().maxCoeff());
+  }
+  EXPECT_NEAR(max_xy, 0.06, 1e-12);
+  // Side grasp along +x: the grid spans world y and z.
+  const PoseFrame side(sideGrasp({0, 0, 0.05}, 0), kPivotG);
+  for (const auto& s : startPoses(SearchMode::kGlobal, side, p)) EXPECT_NEAR(s.translation.x(), 0.0, 1e-12);
+  EXPECT_EQ(startPoses(SearchMode::kSinglePose, side, p).size(), 1u);
+  EXPECT_TRUE(validate(p).empty());
+  SearchParams bad = p;
+  bad.translation_step = 0;
+  EXPECT_FALSE(validate(bad).empty());
+}
+
+TEST(Search, LocalSearchCentresOnOffsetBox) {
+  Scene scene;
+  scene.shapes.push_back(boxOnTable(0.0, 0.0, 0.0, Eigen::Vector3d(0.055, 0.05, 0.08)));
+  // Fingers close along world x (Gy = +x); the intended grasp is 1 cm off across the fingers.
+  const Eigen::Isometry3d intended = topGrasp({0.01, 0.0, 0.07}, 0.0);
+  const SearchRun run = runSearch(scene, intended, SearchMode::kLocal);
+  ASSERT_FALSE(run.outcome.results.empty());
+  const GraspResult& best = run.outcome.results.front();
+  const Eigen::Vector3d pivot = best.pose * kPivotG;
+  EXPECT_LT(std::abs(pivot.x()), 0.002) << "pivot " << pivot.transpose();
+  EXPECT_EQ(best.features.collision_points, 0u);
+  EXPECT_GT(best.features.target_points, 20u);
+  EXPECT_LT(yawError(yawOfGy(best.pose), 0.0), 0.06);
+}
+
+TEST(Search, LocalSearchAlignsToRotatedBox) {
+  Scene scene;
+  const double box_yaw = 30.0 * M_PI / 180.0;
+  // 7.5 cm wide: at the intended yaw (30 deg off) the fingers hit the top face, aligned they clear it.
+  scene.shapes.push_back(boxOnTable(0.0, 0.0, box_yaw, Eigen::Vector3d(0.075, 0.12, 0.08)));
+  const Eigen::Isometry3d intended = topGrasp({0.0, 0.0, 0.07}, 0.0);
+  {
+    const SearchRun single = runSearch(scene, intended, SearchMode::kSinglePose);
+    ASSERT_GT(single.outcome.results[0].features.collision_points, 0u) << "the test must start in collision";
+  }
+  const SearchRun run = runSearch(scene, intended, SearchMode::kLocal);
+  ASSERT_FALSE(run.outcome.results.empty());
+  const GraspResult& best = run.outcome.results.front();
+  EXPECT_EQ(best.features.collision_points, 0u);
+  // Collision-free yaws of this box lie within 16 deg of its axis. Closer alignment rests on the symmetry feature
+  // alone, which point-count noise of the sampled cloud outweighs at the paper's weights (see README).
+  EXPECT_LT(yawError(yawOfGy(best.pose), box_yaw), 16.0 * M_PI / 180.0)
+      << "yaw " << yawOfGy(best.pose) * 180 / M_PI << " deg";
+}
+
+TEST(Search, ObstacleBesideObjectPushesPoseAway) {
+  Scene scene;
+  scene.shapes.push_back(boxOnTable(0.0, 0.0, 0.0, Eigen::Vector3d(0.05, 0.10, 0.08)));
+  // A can lower than the box, under the finger on the -x side (the fingers close along world x): the paper's
+  // figure 7 case, where the hand must rise or shift to clear it.
+  scene.shapes.push_back(cylinderOnTable(-0.085, 0.0, 0.066, 0.06));
+  const Eigen::Isometry3d intended = topGrasp({0.0, 0.0, 0.07}, 0.0);
+  {
+    const SearchRun single = runSearch(scene, intended, SearchMode::kSinglePose);
+    ASSERT_EQ(single.outcome.results.size(), 1u);
+    ASSERT_GT(single.outcome.results[0].features.collision_points, 0u) << "the test must start in collision";
+  }
+  const SearchRun run = runSearch(scene, intended, SearchMode::kLocal);
+  ASSERT_FALSE(run.outcome.results.empty());
+  const GraspResult& best = run.outcome.results.front();
+  EXPECT_EQ(best.features.collision_points, 0u);
+  EXPECT_GT(best.features.target_points, 10u);
+  const Eigen::Vector3d pivot = best.pose * kPivotG;
+  EXPECT_GT((pivot - Eigen::Vector3d(0.0, 0.0, 0.07)).norm(), 0.005) << pivot.transpose();
+}
+
+TEST(Search, PoseNearTableIsLiftedClear) {
+  Scene scene;
+  scene.shapes.push_back(boxOnTable(0.0, 0.0, 0.0, Eigen::Vector3d(0.05, 0.08, 0.035)));
+  // Fingertips (0.025 beyond the pivot) 1 cm below the table.
+  const Eigen::Isometry3d intended = topGrasp({0.0, 0.0, 0.015}, 0.0);
+  const SearchRun single = runSearch(scene, intended, SearchMode::kSinglePose);
+  ASSERT_GT(single.outcome.results[0].features.table_penetration, 0.005);
+  const SearchRun run = runSearch(scene, intended, SearchMode::kLocal);
+  ASSERT_FALSE(run.outcome.results.empty());
+  const GraspResult& best = run.outcome.results.front();
+  EXPECT_EQ(best.features.table_penetration, 0.0);
+  EXPECT_GT((best.pose * kPivotG).z(), 0.015 + 0.009);
+  EXPECT_EQ(best.features.collision_points, 0u);
+}
+
+TEST(Search, GlobalSearchFindsObjectSixCentimetresAway) {
+  Scene scene;
+  scene.shapes.push_back(cylinderOnTable(0.06, 0.0, 0.066, 0.10));
+  const Eigen::Isometry3d intended = topGrasp({0.0, 0.0, 0.09}, 0.0);
+  const SearchRun run = runSearch(scene, intended, SearchMode::kGlobal);
+  ASSERT_FALSE(run.outcome.results.empty());
+  const GraspResult& best = run.outcome.results.front();
+  const Eigen::Vector3d pivot = best.pose * kPivotG;
+  // The grasp point is on the can (within its radius of the axis) with the can top in the hand.
+  EXPECT_LT((pivot.head<2>() - Eigen::Vector2d(0.06, 0.0)).norm(), 0.033) << pivot.transpose();
+  EXPECT_GT(best.features.target_points, 20u);
+  EXPECT_EQ(best.features.collision_points, 0u);
+
+  EXPECT_GT(run.outcome.candidates, 70u);
+  EXPECT_LT(run.outcome.candidates_touching, run.outcome.candidates);  // pruning dropped empty start poses
+  // The sorted list is sorted.
+  for (size_t i = 1; i < run.outcome.results.size(); ++i) {
+    EXPECT_LE(run.outcome.results[i - 1].cost, run.outcome.results[i].cost);
+  }
+}
+
+TEST(Search, CancelStopsTheSearch) {
+  Scene scene;
+  scene.shapes.push_back(cylinderOnTable(0.0, 0.0, 0.066, 0.10));
+  const GripperModel model;
+  const PoseFrame frame(topGrasp({0, 0, 0.09}, 0.0), kPivotG);
+  const Eigen::Isometry3d camera =
+      grasp_adjust::testing::lookAt(frame.intended().translation(), frame.intended() * Eigen::Vector3d(1, 0, 0));
+  const auto sensor = grasp_adjust::testing::renderCloud(scene, camera, 160, 120, 80.0);
+  auto cloud = prepareCloud(sensor, camera.cast<float>(), PrepareParams(), true, 0.0, Region());
+  GraspEvaluator ev(model, cloud, frame, EvaluationParams());
+  int calls = 0;
+  const SearchOutcome out = search(ev, SearchMode::kGlobal, SearchParams(), [&](const SearchProgress&) {
+    return ++calls < 3;
+  });
+  EXPECT_TRUE(out.cancelled);
+  EXPECT_EQ(calls, 3);
+  EXPECT_TRUE(out.results.empty());
+}
+
+TEST(Search, CropToSearchRegionChangesNothing) {
+  const Scene scene = grasp_adjust::testing::clutteredTabletop();
+  const GripperModel model;
+  const PoseFrame frame(topGrasp({0.0, 0.0, 0.07}, 0.3), kPivotG);
+  const Eigen::Isometry3d camera = grasp_adjust::testing::lookAt({0, 0, 0.25}, {0, 0, 0});
+  const auto sensor = grasp_adjust::testing::renderCloud(scene, camera, 320, 240, 160.0);
+  PrepareParams pp;
+  pp.voxel_size = 0;  // voxel grids depend on the cloud's bounds; compare raw points
+  auto full = prepareCloud(sensor, camera.cast<float>(), pp, true, 0.0, Region());
+  auto cropped = prepareCloud(sensor, camera.cast<float>(), pp, true, 0.0,
+                              searchRegion(SearchMode::kLocal, frame, model, SearchParams()));
+  GraspEvaluator a(model, full, frame, EvaluationParams()), b(model, cropped, frame, EvaluationParams());
+  const SearchOutcome ra = search(a, SearchMode::kLocal, SearchParams());
+  const SearchOutcome rb = search(b, SearchMode::kLocal, SearchParams());
+  ASSERT_EQ(ra.results.size(), rb.results.size());
+  for (size_t i = 0; i < ra.results.size(); ++i) {
+    EXPECT_EQ(ra.results[i].features.value, rb.results[i].features.value);
+    EXPECT_TRUE(ra.results[i].pose.isApprox(rb.results[i].pose));
+  }
+}

@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.16)
+project(pr2_sim_bullet)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS nodelet pluginlib roscpp sensor_msgs)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES pr2_sim_bullet_core
+  CATKIN_DEPENDS nodelet roscpp sensor_msgs
+  DEPENDS EIGEN3)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# ROS-free core.
+add_library(pr2_sim_bullet_core src/camera_model.cpp)
+
+# ROS layer.
+add_library(pr2_sim_bullet_nodelets src/nodelets/camera_info_publisher.cpp
+  src/nodelets/camera_info_publisher_nodelet.cpp)
+target_link_libraries(pr2_sim_bullet_nodelets pr2_sim_bullet_core ${catkin_LIBRARIES})
+
+install(TARGETS pr2_sim_bullet_core pr2_sim_bullet_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  find_package(OpenCV REQUIRED COMPONENTS core calib3d)
+  roslaunch_add_file_check(launch)
+  catkin_add_gtest(${PROJECT_NAME}_test_core test/test_camera_model.cpp)
+  target_include_directories(${PROJECT_NAME}_test_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_core pr2_sim_bullet_core ${OpenCV_LIBRARIES} gtest_main)
+  add_rostest(test/camera_info_hz.test)
+endif()

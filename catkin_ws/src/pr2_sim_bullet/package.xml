@@ -1,0 +1,28 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>pr2_sim_bullet</name>
+  <version>0.1.0</version>
+  <description>
+    Bullet simulator of the PR2 gripper with synthetic WGE100 stereo frames, projector texture and fingertip
+    pressure.
+  </description>
+  <maintainer email="dev@example.com">Near-field grasping team</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>eigen</depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>roslaunch</test_depend>
+  <test_depend>libopencv-dev</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
+</package>
