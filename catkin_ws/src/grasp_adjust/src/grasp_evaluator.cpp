@@ -111,7 +111,8 @@ Features GraspEvaluator::finish(const Accumulator& acc, const PoseOffset& s, con
   if (cloud_->hasTable()) {
     double lowest = std::numeric_limits<double>::infinity();
     for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger}) {
-      for (const Eigen::Vector3f& c : model_.box(id).corners()) lowest = std::min(lowest, (pose * c.cast<double>()).z());
+      for (const Eigen::Vector3f& c : model_.box(id).corners())
+        lowest = std::min(lowest, (pose * c.cast<double>()).z());
     }
     // Below a micrometre is float rounding of a pose that rests exactly on the table, not a collision.
     const double depth = cloud_->tableHeight() - lowest;
@@ -155,10 +156,9 @@ void GraspEvaluator::rebuildCache(const PoseOffset& s) {
   cloud_->boxSearch(lo, hi, scratch_);
   // Keep only the points inside a grown box of the model in frame G: the world AABB of a rotated model holds many
   // more. The target box lies inside the space box, so four boxes cover the model.
-  std::array<Box, 4> grown_boxes = {model_.box(BoxId::kPalm).inflated(cache_margin_),
-                                    model_.box(BoxId::kLeftFinger).inflated(cache_margin_),
-                                    model_.box(BoxId::kRightFinger).inflated(cache_margin_),
-                                    model_.box(BoxId::kSpace).inflated(cache_margin_)};
+  std::array<Box, 4> grown_boxes = {
+      model_.box(BoxId::kPalm).inflated(cache_margin_), model_.box(BoxId::kLeftFinger).inflated(cache_margin_),
+      model_.box(BoxId::kRightFinger).inflated(cache_margin_), model_.box(BoxId::kSpace).inflated(cache_margin_)};
   const FloatPose fp(pose);
   const auto& pts = cloud_->points();
   const auto& nrm = cloud_->normals();

@@ -62,16 +62,15 @@ PreparedCloud::PreparedCloud(const pcl::PointCloud<pcl::PointNormal>& world_clou
     xyz_->push_back(pcl::PointXYZ(p.x, p.y, p.z));
   }
   stats_.output_points = points_.size();
-  octree_ = std::make_unique<pcl::octree::OctreePointCloudSearch<pcl::PointXYZ>>(
-      std::max(1e-3, params.index_resolution));
+  octree_ =
+      std::make_unique<pcl::octree::OctreePointCloudSearch<pcl::PointXYZ>>(std::max(1e-3, params.index_resolution));
   if (!xyz_->empty()) {
     octree_->setInputCloud(xyz_);
     octree_->addPointsFromInputCloud();
   }
 }
 
-void PreparedCloud::boxSearch(const Eigen::Vector3f& min, const Eigen::Vector3f& max,
-                              std::vector<int>& indices) const {
+void PreparedCloud::boxSearch(const Eigen::Vector3f& min, const Eigen::Vector3f& max, std::vector<int>& indices) const {
   indices.clear();
   if (xyz_->empty()) return;
   pcl::Indices found;
@@ -114,9 +113,11 @@ pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl:
       if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite.push_back(static_cast<int>(i));
     }
     normals.resize(cloud.size());
-    for (auto& n : normals) n.normal_x = n.normal_y = n.normal_z = n.curvature = std::numeric_limits<float>::quiet_NaN();
+    for (auto& n : normals)
+      n.normal_x = n.normal_y = n.normal_z = n.curvature = std::numeric_limits<float>::quiet_NaN();
     if (finite.size() > static_cast<size_t>(params.normal_k)) {
-      pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(static_cast<unsigned>(std::max(0, params.normal_threads)));
+      pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne(
+          static_cast<unsigned>(std::max(0, params.normal_threads)));
       ne.setInputCloud(input);
       ne.setIndices(pcl::IndicesPtr(new pcl::Indices(finite)));
       ne.setKSearch(params.normal_k);
@@ -145,8 +146,8 @@ pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl:
 }
 
 PreparedCloud::Ptr prepareCloud(const pcl::PointCloud<pcl::PointXYZ>& sensor_cloud,
-                                const Eigen::Isometry3f& world_from_sensor, const PrepareParams& params,
-                                bool has_table, double table_height, const Region& region) {
+                                const Eigen::Isometry3f& world_from_sensor, const PrepareParams& params, bool has_table,
+                                double table_height, const Region& region) {
   const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals = computeNormals(sensor_cloud, params);
   pcl::PointCloud<pcl::PointNormal> world;
   pcl::transformPointCloudWithNormals(*with_normals, world, world_from_sensor.matrix());

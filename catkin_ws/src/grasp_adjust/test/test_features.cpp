@@ -31,17 +31,17 @@ PreparedCloud::Ptr rawCloud(const pcl::PointCloud<pcl::PointNormal>& c, bool has
 /// The hand-computed example: G = world, a point set with known boxes and normals.
 pcl::PointCloud<pcl::PointNormal> handExample() {
   pcl::PointCloud<pcl::PointNormal> c;
-  c.push_back(makePoint(0.16f, 0.01f, 0.005f, {0, 1, 0}));       // target, theta = 0 -> 1
-  c.push_back(makePoint(0.16f, -0.01f, -0.005f, {0, 1, 1}));     // target, theta = 45 deg -> 0
-  c.push_back(makePoint(0.18f, 0.03f, 0.01f, {1, 0, 0}));        // space only
-  c.push_back(makePoint(0.15f, -0.03f, 0.009f, {1, 0, 0}));      // space only
-  c.push_back(makePoint(0.15f, 0.03f, -0.009f, {1, 0, 0}));      // space only
-  c.push_back(makePoint(0.10f, 0.0f, 0.0f, {1, 0, 0}));          // palm
-  c.push_back(makePoint(0.16f, 0.05f, 0.0f, {1, 0, 0}));         // left finger
-  c.push_back(makePoint(1.0f, 1.0f, 1.0f, {1, 0, 0}));           // far away
+  c.push_back(makePoint(0.16f, 0.01f, 0.005f, {0, 1, 0}));    // target, theta = 0 -> 1
+  c.push_back(makePoint(0.16f, -0.01f, -0.005f, {0, 1, 1}));  // target, theta = 45 deg -> 0
+  c.push_back(makePoint(0.18f, 0.03f, 0.01f, {1, 0, 0}));     // space only
+  c.push_back(makePoint(0.15f, -0.03f, 0.009f, {1, 0, 0}));   // space only
+  c.push_back(makePoint(0.15f, 0.03f, -0.009f, {1, 0, 0}));   // space only
+  c.push_back(makePoint(0.10f, 0.0f, 0.0f, {1, 0, 0}));       // palm
+  c.push_back(makePoint(0.16f, 0.05f, 0.0f, {1, 0, 0}));      // left finger
+  c.push_back(makePoint(1.0f, 1.0f, 1.0f, {1, 0, 0}));        // far away
   pcl::PointNormal nan_point = makePoint(0.16f, 0.f, 0.f, {0, 1, 0});
   nan_point.x = std::numeric_limits<float>::quiet_NaN();
-  c.push_back(nan_point);                                         // dropped by preparation
+  c.push_back(nan_point);  // dropped by preparation
   return c;
 }
 
@@ -65,8 +65,8 @@ TEST(Features, HandComputedValues) {
   EXPECT_DOUBLE_EQ(f.value[kRotationCost], 0.0);
   EXPECT_NEAR(f.opening, 2 * 0.03 + 0.02, 1e-6);
   const FeatureWeights w;
-  EXPECT_NEAR(ev.cost(f),
-              -0.01 * std::pow(2.0, 0.25) - 0.3 * 1.0 - 0.1 * 2.5 + 10 * f.value[kCentroidError] + 2.0, 1e-9);
+  EXPECT_NEAR(ev.cost(f), -0.01 * std::pow(2.0, 0.25) - 0.3 * 1.0 - 0.1 * 2.5 + 10 * f.value[kCentroidError] + 2.0,
+              1e-9);
   EXPECT_EQ(ev.evaluateBruteForce(PoseOffset()).value, f.value);
 }
 

@@ -45,12 +45,11 @@ struct SearchRun {
 /// Renders the scene from a camera at the gripper origin looking along Gx (as the gripper camera does), prepares the
 /// cloud and runs a search.
 SearchRun runSearch(const Scene& scene, const Eigen::Isometry3d& intended, SearchMode mode,
-              const SearchParams& params = SearchParams()) {
+                    const SearchParams& params = SearchParams()) {
   const GripperModel model;
   const PoseFrame frame(intended, kPivotG);
-  const Eigen::Isometry3d camera =
-      grasp_adjust::testing::lookAt(intended.translation(), intended * Eigen::Vector3d(1, 0, 0),
-                                    intended.linear().col(1));
+  const Eigen::Isometry3d camera = grasp_adjust::testing::lookAt(
+      intended.translation(), intended * Eigen::Vector3d(1, 0, 0), intended.linear().col(1));
   const auto sensor = grasp_adjust::testing::renderCloud(scene, camera, 320, 240, 160.0, 1.0, 0.0005, 5);
   SearchRun run;
   run.cloud = prepareCloud(sensor, camera.cast<float>(), PrepareParams(), scene.has_table, scene.table_height,
@@ -192,9 +191,8 @@ TEST(Search, CancelStopsTheSearch) {
   auto cloud = prepareCloud(sensor, camera.cast<float>(), PrepareParams(), true, 0.0, Region());
   GraspEvaluator ev(model, cloud, frame, EvaluationParams());
   int calls = 0;
-  const SearchOutcome out = search(ev, SearchMode::kGlobal, SearchParams(), [&](const SearchProgress&) {
-    return ++calls < 3;
-  });
+  const SearchOutcome out =
+      search(ev, SearchMode::kGlobal, SearchParams(), [&](const SearchProgress&) { return ++calls < 3; });
   EXPECT_TRUE(out.cancelled);
   EXPECT_EQ(calls, 3);
   EXPECT_TRUE(out.results.empty());

@@ -102,7 +102,7 @@ pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl:
  * the transform to the world frame, table removal, cropping to @p region, voxel filter and index.
  */
 PreparedCloud::Ptr prepareCloud(const pcl::PointCloud<pcl::PointXYZ>& sensor_cloud,
-                                const Eigen::Isometry3f& world_from_sensor, const PrepareParams& params,
-                                bool has_table, double table_height, const Region& region);
+                                const Eigen::Isometry3f& world_from_sensor, const PrepareParams& params, bool has_table,
+                                double table_height, const Region& region);
 
 }  // namespace grasp_adjust

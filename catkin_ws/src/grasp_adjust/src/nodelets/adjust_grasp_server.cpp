@@ -23,7 +23,8 @@ AdjustGraspServer::AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
       tf_listener_(tf_buffer_, nh),
-      action_server_(nh, "adjust_grasp", [this](const AdjustGraspGoalConstPtr& g) { execute(g); }, false),
+      action_server_(
+          nh, "adjust_grasp", [this](const AdjustGraspGoalConstPtr& g) { execute(g); }, false),
       reconfigure_server_(pnh),
       diagnostics_(nh, pnh) {
   // Gravity-aligned frame in which the table height is given and yaw is searched (z up).
@@ -53,8 +54,8 @@ AdjustGraspServer::AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   diagnostics_.add("grasp adjustment", this, &AdjustGraspServer::diagnose);
   diag_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.force_update(); });
   action_server_.start();
-  ROS_INFO("grasp_adjust: serving %s in working frame '%s'", ros::names::resolve(nh_.getNamespace(), "adjust_grasp").c_str(),
-           working_frame_.c_str());
+  ROS_INFO("grasp_adjust: serving %s in working frame '%s'",
+           ros::names::resolve(nh_.getNamespace(), "adjust_grasp").c_str(), working_frame_.c_str());
 }
 
 void AdjustGraspServer::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud) {
@@ -83,7 +84,7 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
     return;
   }
   search_params_ = s;
-  eval_params_.weights.w = {c.w_point_cost,       c.w_normals,          c.w_symmetry,     c.w_centroid_error,
+  eval_params_.weights.w = {c.w_point_cost,      c.w_normals,          c.w_symmetry,     c.w_centroid_error,
                             c.w_collision_count, c.w_translation_cost, c.w_rotation_cost};
   // The fast evaluator's cache must cover the two-step probes of one descent step.
   eval_params_.cache_translation = 4.0 * s.translation_step;
@@ -138,7 +139,8 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
   Eigen::Isometry3d pose_in;
   const std::string pose_problem = poseFromMsg(pose_msg.pose, pose_in);
   if (!pose_problem.empty()) return fail(AdjustGraspResult::INVALID_POSE, "intended pose: " + pose_problem);
-  if (has_table && !std::isfinite(table_height)) return fail(AdjustGraspResult::INVALID_GOAL, "table_height is not finite");
+  if (has_table && !std::isfinite(table_height))
+    return fail(AdjustGraspResult::INVALID_GOAL, "table_height is not finite");
 
   if (goal_cloud.width * goal_cloud.height > 0) {
     // The goal's cloud is only read here; an aliasing pointer with a no-op deleter avoids copying it.
@@ -150,8 +152,8 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     const double age = (ros::Time::now() - cloud->header.stamp).toSec();
     if (age > max_age) {
       return fail(AdjustGraspResult::STALE_CLOUD, "latest cloud on " + cloud_sub_.getTopic() + " is " +
-                                                       std::to_string(age) + " s old (max_cloud_age " +
-                                                       std::to_string(max_age) + " s)");
+                                                      std::to_string(age) + " s old (max_cloud_age " +
+                                                      std::to_string(max_age) + " s)");
     }
   }
   if (!hasXyzFields(*cloud) || cloud->data.size() < static_cast<size_t>(cloud->row_step) * cloud->height) {
@@ -165,8 +167,8 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     world_from_pose_frame = tf2::transformToEigen(tf_buffer_.lookupTransform(
         working_frame_, pose_msg.header.frame_id, pose_msg.header.stamp, ros::Duration(tf_timeout_)));
   } catch (const tf2::TransformException& e) {
-    return fail(AdjustGraspResult::TF_ERROR, std::string("cannot transform to working frame '") + working_frame_ +
-                                                 "': " + e.what());
+    return fail(AdjustGraspResult::TF_ERROR,
+                std::string("cannot transform to working frame '") + working_frame_ + "': " + e.what());
   }
 
   pcl::PointCloud<pcl::PointXYZ> sensor_cloud;
@@ -174,8 +176,8 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
   size_t finite = 0;
   for (const auto& p : sensor_cloud) finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
   if (finite == 0) {
-    return fail(AdjustGraspResult::EMPTY_CLOUD, "cloud has no finite points (" +
-                                                    std::to_string(sensor_cloud.size()) + " points, all NaN or empty)");
+    return fail(AdjustGraspResult::EMPTY_CLOUD,
+                "cloud has no finite points (" + std::to_string(sensor_cloud.size()) + " points, all NaN or empty)");
   }
 
   const PoseFrame frame(world_from_pose_frame * pose_in, model_.box(BoxId::kTarget).centre().cast<double>());
@@ -215,7 +217,8 @@ void AdjustGraspServer::execute(const AdjustGraspGoalConstPtr& goal) {
   AdjustGraspResult result;
   if (goal->mode > AdjustGraspGoal::SINGLE_POSE) {
     result.error_code = AdjustGraspResult::INVALID_GOAL;
-    result.error_message = "unknown mode " + std::to_string(goal->mode) + " (GLOBAL_SEARCH 0, LOCAL_SEARCH 1, SINGLE_POSE 2)";
+    result.error_message =
+        "unknown mode " + std::to_string(goal->mode) + " (GLOBAL_SEARCH 0, LOCAL_SEARCH 1, SINGLE_POSE 2)";
     action_server_.setAborted(result, result.error_message);
     return;
   }

@@ -10,8 +10,8 @@ namespace grasp_adjust {
 std::string poseFromMsg(const geometry_msgs::Pose& msg, Eigen::Isometry3d& out, double tolerance) {
   const auto& q = msg.orientation;
   const auto& p = msg.position;
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(q.x) ||
-      !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(q.x) || !std::isfinite(q.y) ||
+      !std::isfinite(q.z) || !std::isfinite(q.w)) {
     return "pose has non-finite values";
   }
   const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);

@@ -28,8 +28,8 @@ struct Cell {
   Eigen::Vector3f centre = Eigen::Vector3f::Zero();  ///< m, in the fingertip link frame
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();  ///< outward unit normal of the sensing face
   Eigen::Vector2f size = Eigen::Vector2f::Zero();    ///< m, extent of the sensing face (two tangent directions)
-  int row = -1;     ///< pad only: 0 (tip-most) .. 4 (palm-most)
-  int column = -1;  ///< pad only: 0 (+z for the left finger) .. 2
+  int row = -1;                                      ///< pad only: 0 (tip-most) .. 4 (palm-most)
+  int column = -1;                                   ///< pad only: 0 (+z for the left finger) .. 2
   double counts_per_newton = 0;
 };
 

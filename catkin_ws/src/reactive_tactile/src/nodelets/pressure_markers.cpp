@@ -66,16 +66,16 @@ void PressureMarkers::callback(const PressureStateConstPtr& msg) {
       // Thin along the largest normal component, the face size along the others.
       const int thin = static_cast<int>(cell.normal.cwiseAbs().maxCoeff() == std::abs(cell.normal.x())   ? 0
                                         : cell.normal.cwiseAbs().maxCoeff() == std::abs(cell.normal.y()) ? 1
-                                                                                                          : 2);
+                                                                                                         : 2);
       double scale[3];
       int k = 0;
       for (int a = 0; a < 3; ++a) scale[a] = a == thin ? 0.001 : cell.size[k++];
       m.scale.x = scale[0];
       m.scale.y = scale[1];
       m.scale.z = scale[2];
-      const double level =
-          std::clamp(layout.toNewtons(cell.index, (*readings[f])[cell.index] - base[f][cell.index]) / full_scale_newtons_,
-                     0.0, 1.0);
+      const double level = std::clamp(
+          layout.toNewtons(cell.index, (*readings[f])[cell.index] - base[f][cell.index]) / full_scale_newtons_, 0.0,
+          1.0);
       m.color.r = static_cast<float>(level);
       m.color.g = 0.2f;
       m.color.b = static_cast<float>(1.0 - level);
