@@ -29,13 +29,7 @@ struct Fixture {
     camera = gt::lookAt({0, 0, 0.25}, {0, 0, 0});
     sensor = gt::renderCloud(gt::clutteredTabletop(), camera, 640, 480, 320.0, 1.5, 0.0005, 1);
     // Top grasp over the box in the middle of the table, 1 cm off and rotated a little.
-    Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
-    const Eigen::Vector3d gx(0, 0, -1), gy(std::cos(0.1), std::sin(0.1), 0);
-    g.linear().col(0) = gx;
-    g.linear().col(1) = gy;
-    g.linear().col(2) = gx.cross(gy);
-    g.translation() = Eigen::Vector3d(0.01, 0.0, 0.07) - g.linear() * kPivotG;
-    frame = PoseFrame(g, kPivotG);
+    frame = PoseFrame(gt::topGrasp({0.01, 0.0, 0.07}, 0.1, kPivotG), kPivotG);
     local_cloud = prepare(SearchMode::kLocal);
     global_cloud = prepare(SearchMode::kGlobal);
   }

@@ -128,6 +128,26 @@ pcl::PointCloud<pcl::PointXYZ> renderCloud(const Scene& scene, const Eigen::Isom
   return cloud;
 }
 
+Eigen::Isometry3d topGrasp(const Eigen::Vector3d& pivot, double yaw, const Eigen::Vector3d& pivot_g) {
+  Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d gx(0, 0, -1), gy(std::cos(yaw), std::sin(yaw), 0);
+  g.linear().col(0) = gx;
+  g.linear().col(1) = gy;
+  g.linear().col(2) = gx.cross(gy);
+  g.translation() = pivot - g.linear() * pivot_g;
+  return g;
+}
+
+Eigen::Isometry3d sideGrasp(const Eigen::Vector3d& pivot, double heading, const Eigen::Vector3d& pivot_g) {
+  Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d gx(std::cos(heading), std::sin(heading), 0), gz(0, 0, 1);
+  g.linear().col(0) = gx;
+  g.linear().col(1) = gz.cross(gx);
+  g.linear().col(2) = gz;
+  g.translation() = pivot - g.linear() * pivot_g;
+  return g;
+}
+
 Scene clutteredTabletop() {
   Scene scene;
   scene.table_height = 0.0;

@@ -42,6 +42,13 @@ pcl::PointCloud<pcl::PointXYZ> renderCloud(const Scene& scene, const Eigen::Isom
                                            int height, double focal_px, double max_range = 1.5,
                                            double noise_sigma = 0.0, unsigned seed = 1);
 
+/// Top grasp: Gx straight down, Gy at @p yaw in the table plane, the point @p pivot_g of frame G at @p pivot.
+Eigen::Isometry3d topGrasp(const Eigen::Vector3d& pivot, double yaw,
+                           const Eigen::Vector3d& pivot_g = Eigen::Vector3d(0.16, 0, 0));
+/// Side grasp: Gx horizontal at @p heading, Gz up, Gy horizontal across; @p pivot_g of frame G at @p pivot.
+Eigen::Isometry3d sideGrasp(const Eigen::Vector3d& pivot, double heading,
+                            const Eigen::Vector3d& pivot_g = Eigen::Vector3d(0.16, 0, 0));
+
 /// The benchmark scene of the issue: table plus five boxes and cylinders, seen from 0.25 m above.
 Scene clutteredTabletop();
 

@@ -39,14 +39,9 @@ sensor_msgs::PointCloud2 sceneCloud(double box_width = 0.055, double box_length 
 }
 
 geometry_msgs::PoseStamped topGrasp(double x, double y, double z) {
-  Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
-  g.linear().col(0) = Eigen::Vector3d(0, 0, -1);
-  g.linear().col(1) = Eigen::Vector3d(1, 0, 0);
-  g.linear().col(2) = Eigen::Vector3d(0, -1, 0);
-  g.translation() = Eigen::Vector3d(x, y, z) - g.linear() * kPivotG;
   geometry_msgs::PoseStamped p;
   p.header.frame_id = "base_footprint";
-  p.pose = tf2::toMsg(g);
+  p.pose = tf2::toMsg(gt::topGrasp({x, y, z}, 0.0, kPivotG));
   return p;
 }
 

@@ -10,32 +10,12 @@ using namespace grasp_adjust;
 using grasp_adjust::testing::boxOnTable;
 using grasp_adjust::testing::cylinderOnTable;
 using grasp_adjust::testing::Scene;
+using grasp_adjust::testing::sideGrasp;
+using grasp_adjust::testing::topGrasp;
 
 namespace {
 
 const Eigen::Vector3d kPivotG(0.16, 0, 0);  // target box centre
-
-/// Top grasp: Gx straight down, Gy at @p yaw in the table plane, the target centre at @p pivot.
-Eigen::Isometry3d topGrasp(const Eigen::Vector3d& pivot, double yaw) {
-  Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d gx(0, 0, -1), gy(std::cos(yaw), std::sin(yaw), 0);
-  g.linear().col(0) = gx;
-  g.linear().col(1) = gy;
-  g.linear().col(2) = gx.cross(gy);
-  g.translation() = pivot - g.linear() * kPivotG;
-  return g;
-}
-
-/// Side grasp: Gx horizontal at @p heading, Gz up... (Gy horizontal across).
-Eigen::Isometry3d sideGrasp(const Eigen::Vector3d& pivot, double heading) {
-  Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d gx(std::cos(heading), std::sin(heading), 0), gz(0, 0, 1);
-  g.linear().col(0) = gx;
-  g.linear().col(1) = gz.cross(gx);
-  g.linear().col(2) = gz;
-  g.translation() = pivot - g.linear() * kPivotG;
-  return g;
-}
 
 struct SearchRun {
   SearchOutcome outcome;
