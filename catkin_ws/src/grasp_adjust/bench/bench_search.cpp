@@ -68,15 +68,19 @@ BENCHMARK(BM_PrepareAfterNormals)->Unit(benchmark::kMillisecond);
 
 void runSearch(benchmark::State& state, SearchMode mode, const PreparedCloud::Ptr& cloud) {
   const Fixture& f = fixture();
-  size_t evals = 0, results = 0, rebuilds = 0;
+  size_t evals = 0, results = 0, rebuilds = 0, cache = 0, revisits = 0;
   for (auto _ : state) {
     GraspEvaluator ev(f.model, cloud, f.frame, EvaluationParams());
     const SearchOutcome out = search(ev, mode, SearchParams());
     evals = out.evaluations;
+    revisits = out.revisits;
     results = out.results.size();
-    rebuilds = ev.cacheRebuilds();
+    rebuilds = ev.viewsBuilt();
+    cache = ev.totalVisited() / std::max<size_t>(1, ev.evaluations());
   }
-  state.counters["cache_rebuilds"] = static_cast<double>(rebuilds);
+  state.counters["revisits"] = static_cast<double>(revisits);
+  state.counters["mean_visited"] = static_cast<double>(cache);
+  state.counters["views"] = static_cast<double>(rebuilds);
   state.counters["evaluations"] = static_cast<double>(evals);
   state.counters["results"] = static_cast<double>(results);
   state.counters["cloud_points"] = static_cast<double>(cloud->size());

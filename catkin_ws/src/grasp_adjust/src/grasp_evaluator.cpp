@@ -16,103 +16,180 @@ Eigen::Isometry3d PoseFrame::pose(const PoseOffset& s) const {
   return out;
 }
 
-/// Per-point sums of one evaluation.
+/// Per-point sums of one evaluation, in integers so that they do not depend on the order of the points.
 struct GraspEvaluator::Accumulator {
   unsigned target = 0;
   unsigned space = 0;
   unsigned collision = 0;
   std::array<unsigned, 4> quadrant{};
-  double normals = 0;
-  Eigen::Vector3d space_sum = Eigen::Vector3d::Zero();
+  int64_t normals = 0;                 // units of 2^-20
+  std::array<int64_t, 3> space_sum{};  // units of 2^-20 m
   float max_abs_y = 0;
 };
 
 namespace {
 
-/// Boxes unpacked for the inner loop.
-struct BoxSet {
-  Box palm, left, right, space, target, bounds;
-  Eigen::Vector3f space_centre;
-  explicit BoxSet(const GripperModel& m)
-      : palm(m.box(BoxId::kPalm)),
-        left(m.box(BoxId::kLeftFinger)),
-        right(m.box(BoxId::kRightFinger)),
-        space(m.box(BoxId::kSpace)),
-        target(m.box(BoxId::kTarget)),
-        bounds(m.bounds()),
-        space_centre(m.box(BoxId::kSpace).centre()) {}
+constexpr float kCoordScale = 1048576.0f;   // 2^20: centroid sums in units of about 1 um
+constexpr float kNormalScale = 1048576.0f;  // 2^20: normals terms lie in [0, 1]
+
+/// Component along Gy of a rotated normal; a missing (NaN) normal becomes 1/sqrt(2), an angle of 45 deg to Gy, whose
+/// normals term (2 c^2 - 1)^2 is below 2^-20 and so adds exactly nothing, like the paper's 45-degree case.
+inline float normalAlongGy(const float (&r)[9], float nx, float ny, float nz) {
+  const float g = r[3] * nx + r[4] * ny + r[5] * nz;
+  return std::isfinite(g) ? g : 0.70710678f;
+}
+
+/// q = R^T p, the one rotation of cloud points both evaluators use.
+inline void rotate(const float (&r)[9], float x, float y, float z, float& qx, float& qy, float& qz) {
+  qx = r[0] * x + r[1] * y + r[2] * z;
+  qy = r[3] * x + r[4] * y + r[5] * z;
+  qz = r[6] * x + r[7] * y + r[8] * z;
+}
+
+/// Integer sums of the fused kernel (see GraspEvaluator::Accumulator).
+struct KernelSums {
+  int64_t count[7] = {0, 0, 0, 0, 0, 0, 0};  // collision, space, target, quadrants 0-3
+  int64_t sum[3] = {0, 0, 0};
+  int64_t normals = 0;
+  int32_t max_dy = 0;
 };
 
-/// gripper_from_world as float rotation + the world position of G, shared by both evaluators.
-struct FloatPose {
-  Eigen::Matrix3f rt;  // R^T
-  Eigen::Vector3f origin;
-  explicit FloatPose(const Eigen::Isometry3d& world_from_gripper)
-      : rt(world_from_gripper.linear().transpose().cast<float>()),
-        origin(world_from_gripper.translation().cast<float>()) {}
-};
+/// Points per chunk of the kernel: small enough that int32 sums of 2^20-scaled terms (at most 2^20 each, a space
+/// point lying within 1 m of G) cannot overflow, large enough that folding chunks costs nothing.
+constexpr size_t kChunk = 1024;
+
+/**
+ * The per-point work of both evaluators, one branch-free loop that GCC vectorises (8 lanes where the CPU has AVX2,
+ * chosen at load time): p_G = q - c, its box class (palm or finger: collision; else space, target), and masked
+ * integer sums. Coordinates enter the sums truncated to 2^-20 m and the normals terms to 2^-20. Integer sums do not
+ * depend on the order of the points, so any subset visited in any order gives the same features.
+ */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void kernelChunk(size_t n, const float* __restrict qx, const float* __restrict qy, const float* __restrict qz,
+                 const float* __restrict ngy, const float (&c)[3], const float (&boxes)[5][6], float ycentre,
+                 float zcentre, KernelSums& out) {
+  const float cx = c[0], cy = c[1], cz = c[2];
+  float lim[5][6];
+  for (int k = 0; k < 5; ++k) {
+    for (int m = 0; m < 6; ++m) lim[k][m] = boxes[k][m];
+  }
+  int32_t collision = 0, space = 0, target = 0, q0 = 0, q1 = 0, q2 = 0, q3 = 0, sx = 0, sy = 0, sz = 0, nsum = 0;
+  int32_t max_dy = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const float px = qx[i] - cx, py = qy[i] - cy, pz = qz[i] - cz;
+    int32_t in[5];
+    for (int k = 0; k < 5; ++k) {
+      in[k] = static_cast<int32_t>(px >= lim[k][0]) & static_cast<int32_t>(px <= lim[k][1]) &
+              static_cast<int32_t>(py >= lim[k][2]) & static_cast<int32_t>(py <= lim[k][3]) &
+              static_cast<int32_t>(pz >= lim[k][4]) & static_cast<int32_t>(pz <= lim[k][5]);
+    }
+    const int32_t col = in[0] | in[1] | in[2];
+    const int32_t sp = in[3] & (1 - col);
+    const int32_t tg = in[4] & sp;
+    collision += col;
+    space += sp;
+    target += tg;
+    const int32_t up = static_cast<int32_t>(py >= ycentre), high = static_cast<int32_t>(pz >= zcentre);
+    q0 += sp & (1 - up) & (1 - high);
+    q1 += sp & up & (1 - high);
+    q2 += sp & (1 - up) & high;
+    q3 += sp & up & high;
+    // Masks as arithmetic (no branches, so the loop vectorises); points are finite, so p * 0 is exactly 0.
+    const float spf = static_cast<float>(sp);
+    sx += static_cast<int32_t>(px * spf * kCoordScale);
+    sy += static_cast<int32_t>(py * spf * kCoordScale);
+    sz += static_cast<int32_t>(pz * spf * kCoordScale);
+    const int32_t dy = static_cast<int32_t>(std::fabs(py - ycentre) * spf * kCoordScale);
+    max_dy = max_dy > dy ? max_dy : dy;
+    // theta = angle(Gy, n): 1 - cos^2(2 theta - pi/2) = cos^2(2 theta) = (2 cos^2 theta - 1)^2.
+    // (A NaN normal was stored as 1/sqrt(2), 45 deg, whose term truncates to 0.)
+    const float g = ngy[i];
+    const float c2 = 2.f * g * g - 1.f;
+    nsum += static_cast<int32_t>(c2 * c2 * static_cast<float>(tg) * kNormalScale);
+  }
+  const int32_t counts[7] = {collision, space, target, q0, q1, q2, q3};
+  for (int k = 0; k < 7; ++k) out.count[k] += counts[k];
+  out.sum[0] += sx;
+  out.sum[1] += sy;
+  out.sum[2] += sz;
+  out.normals += nsum;
+  out.max_dy = std::max(out.max_dy, max_dy);
+}
 
 }  // namespace
-
-// The one per-point routine of both evaluators: identical code on identical points gives identical features.
-template <class Acc>
-static inline void accumulatePoint(const BoxSet& b, const FloatPose& fp, const Eigen::Vector3f& p_w,
-                                   const Eigen::Vector3f& n_w, Acc& acc) {
-  const Eigen::Vector3f p = fp.rt * (p_w - fp.origin);
-  if (p.x() < b.bounds.min.x() || p.x() > b.bounds.max.x()) return;  // cheap reject: most points are far along Gx
-  if (b.palm.contains(p) || b.left.contains(p) || b.right.contains(p)) {
-    ++acc.collision;
-    return;
-  }
-  if (!b.space.contains(p)) return;
-  ++acc.space;
-  acc.space_sum += p.cast<double>();
-  acc.max_abs_y = std::max(acc.max_abs_y, std::abs(p.y() - b.space_centre.y()));
-  const int q = (p.y() >= b.space_centre.y() ? 1 : 0) + (p.z() >= b.space_centre.z() ? 2 : 0);
-  ++acc.quadrant[q];
-  if (!b.target.contains(p)) return;
-  ++acc.target;
-  const Eigen::Vector3f n = fp.rt * n_w;
-  if (std::isfinite(n.y())) {
-    // theta = angle(Gy, n): 1 - cos^2(2 theta - pi/2) = cos^2(2 theta) = (2 cos^2 theta - 1)^2.
-    const double c = static_cast<double>(n.y());
-    const double c2 = 2.0 * c * c - 1.0;
-    acc.normals += c2 * c2;
-  }
-}
 
 GraspEvaluator::GraspEvaluator(const GripperModel& model, PreparedCloud::Ptr cloud, const PoseFrame& frame,
                                const EvaluationParams& params)
     : model_(model), cloud_(std::move(cloud)), frame_(frame), params_(params) {
-  const Eigen::Vector3f pivot = model_.box(BoxId::kTarget).centre();
-  // A rotation by a about the pivot moves a model point at distance rho by at most rho * a; the 1 mm slack covers
-  // float rounding of the transforms.
-  cache_margin_ = static_cast<float>(params_.cache_translation + params_.cache_yaw * model_.radiusAbout(pivot) + 1e-3);
+  const BoxId ids[5] = {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger, BoxId::kSpace, BoxId::kTarget};
+  for (int k = 0; k < 5; ++k) {
+    const Box& b = model_.box(ids[k]);
+    for (int a = 0; a < 3; ++a) {
+      boxes_[k][2 * a] = b.min[a];
+      boxes_[k][2 * a + 1] = b.max[a];
+    }
+  }
+  bounds_ = model_.bounds();
+  params_.max_views = std::max(1, params_.max_views);
+  params_.view_cell = std::max(1e-3, params_.view_cell);
+  params_.view_after = std::max(1, params_.view_after);
 }
 
-Features GraspEvaluator::finish(const Accumulator& acc, const PoseOffset& s, const Eigen::Isometry3d& pose) const {
+void GraspEvaluator::rotationOf(const PoseOffset& s, float (&rt)[9], float (&c)[3]) const {
+  const Eigen::Isometry3d pose = frame_.pose(s);
+  const Eigen::Matrix3d r = pose.linear().transpose();
+  const Eigen::Vector3d co = r * pose.translation();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) rt[3 * i + j] = static_cast<float>(r(i, j));
+    c[i] = static_cast<float>(co[i]);
+  }
+}
+
+void GraspEvaluator::accumulate(size_t n, const float* qx, const float* qy, const float* qz, const float* ngy,
+                                const float (&c)[3], Accumulator& acc) const {
+  const float ycentre = 0.5f * (boxes_[3][2] + boxes_[3][3]);
+  const float zcentre = 0.5f * (boxes_[3][4] + boxes_[3][5]);
+  KernelSums sums;
+  for (size_t start = 0; start < n; start += kChunk) {
+    const size_t m = std::min(kChunk, n - start);
+    kernelChunk(m, qx + start, qy + start, qz + start, ngy + start, c, boxes_, ycentre, zcentre, sums);
+  }
+  acc.collision += static_cast<unsigned>(sums.count[0]);
+  acc.space += static_cast<unsigned>(sums.count[1]);
+  acc.target += static_cast<unsigned>(sums.count[2]);
+  for (int k = 0; k < 4; ++k) acc.quadrant[k] += static_cast<unsigned>(sums.count[3 + k]);
+  for (int a = 0; a < 3; ++a) acc.space_sum[a] += sums.sum[a];
+  acc.normals += sums.normals;
+  acc.max_abs_y = std::max(acc.max_abs_y, static_cast<float>(sums.max_dy) / kCoordScale);
+}
+
+Features GraspEvaluator::finish(const Accumulator& acc, const PoseOffset& s) const {
   Features f;
   f.target_points = acc.target;
   f.space_points = acc.space;
   f.collision_points = acc.collision;
   f.value[kPointCost] = std::pow(static_cast<double>(acc.target), 0.25);
-  f.value[kNormals] = acc.normals;
+  f.value[kNormals] = static_cast<double>(acc.normals) / static_cast<double>(kNormalScale);
   const unsigned qmin = *std::min_element(acc.quadrant.begin(), acc.quadrant.end());
   const unsigned qmax = *std::max_element(acc.quadrant.begin(), acc.quadrant.end());
   f.value[kSymmetry] = qmax == 0 ? 0.0 : static_cast<double>(qmin) / qmax * std::min(acc.space, 20u);
   const Eigen::Vector3d palm_front = model_.palmFrontCentre().cast<double>();
   if (acc.space > 0) {
-    f.value[kCentroidError] = (acc.space_sum / acc.space - palm_front).norm();
+    const Eigen::Vector3d centroid(acc.space_sum[0], acc.space_sum[1], acc.space_sum[2]);
+    f.value[kCentroidError] = (centroid / (static_cast<double>(kCoordScale) * acc.space) - palm_front).norm();
   } else {
     // An empty hand scores as if the object sat at the fingertips, so this term never rewards emptiness.
-    const Box& space = model_.box(BoxId::kSpace);
-    f.value[kCentroidError] = space.max.x() - palm_front.x();
+    f.value[kCentroidError] = model_.box(BoxId::kSpace).max.x() - palm_front.x();
   }
   if (cloud_->hasTable()) {
+    const Eigen::Isometry3d pose = frame_.pose(s);
     double lowest = std::numeric_limits<double>::infinity();
     for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger}) {
-      for (const Eigen::Vector3f& c : model_.box(id).corners())
+      for (const Eigen::Vector3f& c : model_.box(id).corners()) {
         lowest = std::min(lowest, (pose * c.cast<double>()).z());
+      }
     }
     // Below a micrometre is float rounding of a pose that rests exactly on the table, not a collision.
     const double depth = cloud_->tableHeight() - lowest;
@@ -128,63 +205,169 @@ Features GraspEvaluator::finish(const Accumulator& acc, const PoseOffset& s, con
 }
 
 Features GraspEvaluator::evaluateBruteForce(const PoseOffset& s) const {
-  const Eigen::Isometry3d pose = frame_.pose(s);
-  const BoxSet boxes(model_);
-  const FloatPose fp(pose);
+  float rt[9], c[3];
+  rotationOf(s, rt, c);
+  const PreparedCloud& cloud = *cloud_;
+  const size_t n = cloud.size();
+  std::vector<float> qx(n), qy(n), qz(n), ngy(n);
+  for (size_t i = 0; i < n; ++i) {
+    rotate(rt, cloud.x()[i], cloud.y()[i], cloud.z()[i], qx[i], qy[i], qz[i]);
+    ngy[i] = normalAlongGy(rt, cloud.nx()[i], cloud.ny()[i], cloud.nz()[i]);
+  }
   Accumulator acc;
-  const auto& pts = cloud_->points();
-  const auto& nrm = cloud_->normals();
-  for (size_t i = 0; i < pts.size(); ++i) accumulatePoint(boxes, fp, pts[i], nrm[i], acc);
-  return finish(acc, s, pose);
+  accumulate(n, qx.data(), qy.data(), qz.data(), ngy.data(), c, acc);
+  return finish(acc, s);
 }
 
-void GraspEvaluator::rebuildCache(const PoseOffset& s) {
-  ++rebuilds_;
-  cache_centre_ = s;
-  cache_valid_ = true;
-  cache_points_.clear();
-  cache_normals_.clear();
+GraspEvaluator::View& GraspEvaluator::viewFor(double yaw) {
+  ++views_built_;
+  View* view;
+  if (static_cast<int>(views_.size()) < params_.max_views) {
+    views_.emplace_back();
+    view = &views_.back();
+  } else {
+    view = &*std::min_element(views_.begin(), views_.end(),
+                              [](const View& a, const View& b) { return a.last_use < b.last_use; });
+  }
+  View& v = *view;
+  v.yaw = yaw;
+  PoseOffset at;
+  at.yaw = yaw;
+  float c[3];
+  rotationOf(at, v.rt, c);
+  const PreparedCloud& cloud = *cloud_;
+  const size_t n = cloud.size();
+  for (auto& d : v.data) d.resize(n);
+  for (auto& d : gather_) d.resize(std::max(d.size(), n));
+  float* qx = gather_[0].data();
+  float* qy = gather_[1].data();
+  float* qz = gather_[2].data();
+  float* ngy = gather_[3].data();
+  const float *x = cloud.x(), *y = cloud.y(), *z = cloud.z(), *nx = cloud.nx(), *ny = cloud.ny(), *nz = cloud.nz();
+  float lo[3] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
+                 std::numeric_limits<float>::infinity()};
+  float hi[3] = {-lo[0], -lo[1], -lo[2]};
+  for (size_t i = 0; i < n; ++i) {
+    rotate(v.rt, x[i], y[i], z[i], qx[i], qy[i], qz[i]);
+    ngy[i] = normalAlongGy(v.rt, nx[i], ny[i], nz[i]);
+    lo[0] = std::min(lo[0], qx[i]);
+    lo[1] = std::min(lo[1], qy[i]);
+    lo[2] = std::min(lo[2], qz[i]);
+    hi[0] = std::max(hi[0], qx[i]);
+    hi[1] = std::max(hi[1], qy[i]);
+    hi[2] = std::max(hi[2], qz[i]);
+  }
+  if (n == 0) {
+    v.dims.setZero();
+    v.cell_start.assign(1, 0);
+    return v;
+  }
+  // Grid over q, cells grown if needed to keep it below 2^20 cells.
+  float cell = static_cast<float>(params_.view_cell);
+  for (;;) {
+    for (int a = 0; a < 3; ++a) v.dims[a] = static_cast<int>(std::floor((hi[a] - lo[a]) / cell)) + 1;
+    if (static_cast<double>(v.dims[0]) * v.dims[1] * v.dims[2] <= (1 << 20)) break;
+    cell *= 2.0f;
+  }
+  v.origin = Eigen::Vector3f(lo[0], lo[1], lo[2]);
+  v.cell = cell;
+  const size_t cells = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
+  cell_of_.resize(n);
+  v.cell_start.assign(cells + 1, 0);
+  const float inv = 1.0f / cell;
+  for (size_t i = 0; i < n; ++i) {
+    const int kx = std::min(v.dims[0] - 1, static_cast<int>((qx[i] - lo[0]) * inv));
+    const int ky = std::min(v.dims[1] - 1, static_cast<int>((qy[i] - lo[1]) * inv));
+    const int kz = std::min(v.dims[2] - 1, static_cast<int>((qz[i] - lo[2]) * inv));
+    cell_of_[i] = static_cast<uint32_t>((static_cast<size_t>(kz) * v.dims[1] + ky) * v.dims[0] + kx);
+    ++v.cell_start[cell_of_[i] + 1];
+  }
+  for (size_t k = 0; k < cells; ++k) v.cell_start[k + 1] += v.cell_start[k];
+  next_.assign(v.cell_start.begin(), v.cell_start.end() - 1);
+  for (size_t i = 0; i < n; ++i) {
+    const uint32_t slot = next_[cell_of_[i]]++;
+    v.data[0][slot] = qx[i];
+    v.data[1][slot] = qy[i];
+    v.data[2][slot] = qz[i];
+    v.data[3][slot] = ngy[i];
+  }
+  return v;
+}
+
+Features GraspEvaluator::evaluateDirect(const PoseOffset& s, const float (&rt)[9], const float (&c)[3]) {
+  // The world box around the posed model (corners in double, grown by 1 mm for the float rotation below).
   const Eigen::Isometry3d pose = frame_.pose(s);
-  const Box grown = model_.bounds().inflated(cache_margin_);
-  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
-  Eigen::Vector3f hi = -lo;
-  for (const Eigen::Vector3f& c : grown.corners()) {
-    const Eigen::Vector3f w = (pose * c.cast<double>()).cast<float>();
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity()), hi = -lo;
+  for (const Eigen::Vector3f& corner : bounds_.inflated(1e-3f).corners()) {
+    const Eigen::Vector3f w = (pose * corner.cast<double>()).cast<float>();
     lo = lo.cwiseMin(w);
     hi = hi.cwiseMax(w);
   }
-  cloud_->boxSearch(lo, hi, scratch_);
-  // Keep only the points inside a grown box of the model in frame G: the world AABB of a rotated model holds many
-  // more. The target box lies inside the space box, so four boxes cover the model.
-  std::array<Box, 4> grown_boxes = {
-      model_.box(BoxId::kPalm).inflated(cache_margin_), model_.box(BoxId::kLeftFinger).inflated(cache_margin_),
-      model_.box(BoxId::kRightFinger).inflated(cache_margin_), model_.box(BoxId::kSpace).inflated(cache_margin_)};
-  const FloatPose fp(pose);
-  const auto& pts = cloud_->points();
-  const auto& nrm = cloud_->normals();
-  for (int i : scratch_) {
-    const Eigen::Vector3f p = fp.rt * (pts[i] - fp.origin);
-    if (grown_boxes[0].contains(p) || grown_boxes[1].contains(p) || grown_boxes[2].contains(p) ||
-        grown_boxes[3].contains(p)) {
-      cache_points_.push_back(pts[i]);
-      cache_normals_.push_back(nrm[i]);
+  const PreparedCloud& cloud = *cloud_;
+  const float *x = cloud.x(), *y = cloud.y(), *z = cloud.z(), *nx = cloud.nx(), *ny = cloud.ny(), *nz = cloud.nz();
+  size_t count = 0;
+  cloud.forEachCellRange(lo, hi, [&](uint32_t begin, uint32_t end) {
+    for (auto& d : gather_) {
+      if (d.size() < count + (end - begin)) d.resize(std::max<size_t>(2 * d.size(), count + (end - begin)));
     }
-  }
+    for (uint32_t i = begin; i < end; ++i, ++count) {
+      rotate(rt, x[i], y[i], z[i], gather_[0][count], gather_[1][count], gather_[2][count]);
+      gather_[3][count] = normalAlongGy(rt, nx[i], ny[i], nz[i]);
+    }
+  });
+  Accumulator acc;
+  accumulate(count, gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data(), c, acc);
+  last_visited_ = count;
+  total_visited_ += count;
+  return finish(acc, s);
 }
 
 Features GraspEvaluator::evaluate(const PoseOffset& s) {
   ++evaluations_;
-  if (!cache_valid_ || (s.translation - cache_centre_.translation).norm() > params_.cache_translation ||
-      std::abs(s.yaw - cache_centre_.yaw) > params_.cache_yaw) {
-    rebuildCache(s);
+  float rt[9], c[3];
+  rotationOf(s, rt, c);
+  View* found = nullptr;
+  for (View& v : views_) {
+    if (v.yaw == s.yaw) found = &v;
   }
-  const Eigen::Isometry3d pose = frame_.pose(s);
-  const BoxSet boxes(model_);
-  const FloatPose fp(pose);
+  if (!found) {
+    // A view pays for its build only over many poses of one yaw: evaluate directly until the yaw has come often.
+    size_t& uses = yaw_uses_[s.yaw];
+    if (++uses < static_cast<size_t>(params_.view_after)) return evaluateDirect(s, rt, c);
+    found = &viewFor(s.yaw);
+  }
+  View& v = *found;
+  v.last_use = evaluations_;
   Accumulator acc;
-  const size_t n = cache_points_.size();
-  for (size_t i = 0; i < n; ++i) accumulatePoint(boxes, fp, cache_points_[i], cache_normals_[i], acc);
-  return finish(acc, s, pose);
+  last_visited_ = 0;
+  if (!v.cell_start.empty() && v.cell_start.back() > 0) {
+    // The model's bounding box in q is [bounds + c]: gather the grid rows under it, then run the kernel once.
+    const Box& b = bounds_;
+    int lo[3], hi[3];
+    bool empty = false;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(0, static_cast<int>(std::floor((b.min[a] + c[a] - v.origin[a]) / v.cell)));
+      hi[a] = std::min(v.dims[a] - 1, static_cast<int>(std::floor((b.max[a] + c[a] - v.origin[a]) / v.cell)));
+      empty = empty || lo[a] > hi[a];
+    }
+    if (!empty) {
+      size_t count = 0;
+      for (int k = lo[2]; k <= hi[2]; ++k) {
+        for (int j = lo[1]; j <= hi[1]; ++j) {
+          const size_t row = (static_cast<size_t>(k) * v.dims[1] + j) * v.dims[0];
+          const uint32_t begin = v.cell_start[row + lo[0]], end = v.cell_start[row + hi[0] + 1];
+          for (int a = 0; a < 4; ++a) {
+            std::copy(v.data[a].begin() + begin, v.data[a].begin() + end, gather_[a].begin() + count);
+          }
+          count += end - begin;
+        }
+      }
+      accumulate(count, gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data(), c, acc);
+      last_visited_ = count;
+      total_visited_ += count;
+    }
+  }
+  return finish(acc, s);
 }
 
 std::vector<int> GraspEvaluator::pointsInBox(const PoseOffset& s, BoxId id) const {

@@ -71,7 +71,24 @@ GraspResult evaluateResult(GraspEvaluator& ev, const PoseOffset& s) {
 }
 }  // namespace
 
-bool descentStep(GraspEvaluator& ev, const SearchParams& params, GraspResult& current) {
+const GraspResult& PoseMemo::get(GraspEvaluator& ev, const PoseOffset& s) {
+  const Key key = {std::llround(s.translation.x() * 1e9), std::llround(s.translation.y() * 1e9),
+                   std::llround(s.translation.z() * 1e9), std::llround(s.yaw * 1e9)};
+  auto found = results_.find(key);
+  if (found != results_.end()) {
+    ++hits_;
+    return found->second;
+  }
+  return results_.emplace(key, evaluateResult(ev, s)).first->second;
+}
+
+size_t PoseMemo::KeyHash::operator()(const Key& k) const {
+  size_t h = 0;
+  for (long long v : k) h = h * 1000003u ^ std::hash<long long>()(v);
+  return h;
+}
+
+bool descentStep(GraspEvaluator& ev, const SearchParams& params, GraspResult& current, PoseMemo& memo) {
   bool improved = false;
   static constexpr int kProbes[4] = {-2, -1, 1, 2};
   for (int dim = 0; dim < 4; ++dim) {
@@ -81,9 +98,11 @@ bool descentStep(GraspEvaluator& ev, const SearchParams& params, GraspResult& cu
       if (dim < 3) {
         s.translation[dim] += k * params.translation_step;
       } else {
-        s.yaw += k * params.rotation_step;
+        // Snapped to a nanoradian lattice: different descent paths to the same yaw then meet exactly, so they share
+        // the evaluator's per-yaw view.
+        s.yaw = std::nearbyint((s.yaw + k * params.rotation_step) * 1e9) * 1e-9;
       }
-      GraspResult probe = evaluateResult(ev, s);
+      const GraspResult& probe = memo.get(ev, s);
       if (probe.cost < best.cost - params.min_improvement) best = probe;
     }
     if (best.cost < current.cost - params.min_improvement) {
@@ -119,9 +138,10 @@ SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& pa
     return out;
   }
 
+  PoseMemo memo;
   std::vector<GraspResult> live;
   for (const PoseOffset& s : starts) {
-    GraspResult r = evaluateResult(ev, s);
+    const GraspResult& r = memo.get(ev, s);
     if (r.features.touchesCloud()) live.push_back(r);
   }
   out.candidates_touching = live.size();
@@ -129,7 +149,7 @@ SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& pa
 
   for (GraspResult& r : live) {
     for (int i = 0; i < params.coarse_steps; ++i) {
-      if (!descentStep(ev, params, r)) break;
+      if (!descentStep(ev, params, r, memo)) break;
     }
     if (!report(SearchProgress::kCoarse, r.cost)) return out;
   }
@@ -140,7 +160,7 @@ SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& pa
   std::vector<GraspResult> done;
   for (GraspResult& r : live) {
     for (int i = 0; i < params.max_deep_steps; ++i) {
-      if (!descentStep(ev, params, r)) break;
+      if (!descentStep(ev, params, r, memo)) break;
       if (!report(SearchProgress::kDeep, r.cost)) return out;
     }
     r.pose = ev.frame().pose(r.offset);
@@ -158,6 +178,7 @@ SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& pa
     if (!duplicate) out.results.push_back(r);
   }
   out.evaluations = ev.evaluations() - evals_before;
+  out.revisits = memo.hits();
   return out;
 }
 

@@ -16,7 +16,7 @@ bool finitePoint(const pcl::PointNormal& p) { return std::isfinite(p.x) && std::
 
 PreparedCloud::PreparedCloud(const pcl::PointCloud<pcl::PointNormal>& world_cloud, const PrepareParams& params,
                              bool has_table, double table_height, const Region& region)
-    : xyz_(new pcl::PointCloud<pcl::PointXYZ>), has_table_(has_table), table_height_(table_height) {
+    : has_table_(has_table), table_height_(table_height) {
   stats_.input_points = world_cloud.size();
   const float floor_z = has_table ? static_cast<float>(table_height + params.table_margin) : -1e9f;
   pcl::PointCloud<pcl::PointNormal>::Ptr kept(new pcl::PointCloud<pcl::PointNormal>);
@@ -44,9 +44,9 @@ PreparedCloud::PreparedCloud(const pcl::PointCloud<pcl::PointNormal>& world_clou
     grid.filter(*filtered);
   }
 
-  points_.reserve(filtered->size());
-  normals_.reserve(filtered->size());
-  xyz_->reserve(filtered->size());
+  std::vector<Eigen::Vector3f> points, normals;
+  points.reserve(filtered->size());
+  normals.reserve(filtered->size());
   for (const pcl::PointNormal& p : *filtered) {
     Eigen::Vector3f n(p.normal_x, p.normal_y, p.normal_z);
     // Voxel averaging shortens normals; a voxel that held a NaN normal stays NaN and then adds nothing to the
@@ -57,26 +57,72 @@ PreparedCloud::PreparedCloud(const pcl::PointCloud<pcl::PointNormal>& world_clou
     } else {
       n.setConstant(std::numeric_limits<float>::quiet_NaN());
     }
-    points_.emplace_back(p.x, p.y, p.z);
-    normals_.push_back(n);
-    xyz_->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+    points.emplace_back(p.x, p.y, p.z);
+    normals.push_back(n);
   }
-  stats_.output_points = points_.size();
-  octree_ =
-      std::make_unique<pcl::octree::OctreePointCloudSearch<pcl::PointXYZ>>(std::max(1e-3, params.index_resolution));
-  if (!xyz_->empty()) {
-    octree_->setInputCloud(xyz_);
-    octree_->addPointsFromInputCloud();
+  stats_.output_points = points.size();
+  buildIndex(points, normals, params.index_resolution);
+}
+
+void PreparedCloud::buildIndex(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3f>& normals,
+                               double resolution) {
+  if (points.empty()) return;
+  Eigen::Vector3f lo = points.front(), hi = points.front();
+  for (const Eigen::Vector3f& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  // Grow the cell until the grid stays below 2^22 cells, so an odd wide cloud cannot exhaust memory.
+  cell_ = static_cast<float>(std::max(1e-3, resolution));
+  for (;;) {
+    dims_ = ((hi - lo) / cell_).array().floor().cast<int>() + 1;
+    if (static_cast<double>(dims_[0]) * dims_[1] * dims_[2] <= (1 << 22)) break;
+    cell_ *= 2.0f;
+  }
+  grid_origin_ = lo;
+  const size_t cells = static_cast<size_t>(dims_[0]) * dims_[1] * dims_[2];
+  std::vector<uint32_t> cell_of(points.size());
+  cell_start_.assign(cells + 1, 0);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Array3i c = ((points[i] - lo) / cell_).array().floor().cast<int>().min(dims_ - 1);
+    cell_of[i] = static_cast<uint32_t>((static_cast<size_t>(c[2]) * dims_[1] + c[1]) * dims_[0] + c[0]);
+    ++cell_start_[cell_of[i] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  // Counting sort by cell, stable, so points keep their input order within a cell.
+  std::vector<uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
+  points_.resize(points.size());
+  normals_.resize(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    const uint32_t slot = next[cell_of[i]]++;
+    points_[slot] = points[i];
+    normals_[slot] = normals[i];
+  }
+  for (auto& a : soa_) a.resize(points_.size());
+  for (size_t i = 0; i < points_.size(); ++i) {
+    for (int a = 0; a < 3; ++a) {
+      soa_[a][i] = points_[i][a];
+      soa_[3 + a][i] = normals_[i][a];
+    }
   }
 }
 
-void PreparedCloud::boxSearch(const Eigen::Vector3f& min, const Eigen::Vector3f& max, std::vector<int>& indices) const {
-  indices.clear();
-  if (xyz_->empty()) return;
-  pcl::Indices found;
-  octree_->boxSearch(min, max, found);
-  indices.assign(found.begin(), found.end());
-  std::sort(indices.begin(), indices.end());
+float sampleSpacing(const pcl::PointCloud<pcl::PointXYZ>& c) {
+  if (c.height < 2 || c.width < 2) return 0.f;
+  std::vector<float> d;
+  const uint32_t row_step = std::max(1u, c.height / 32), col_step = std::max(1u, c.width / 64);
+  for (uint32_t v = 0; v < c.height; v += row_step) {
+    for (uint32_t u = 0; u + 1 < c.width; u += col_step) {
+      const pcl::PointXYZ& p = c.at(u, v);
+      const pcl::PointXYZ& q = c.at(u + 1, v);
+      if (!std::isfinite(p.z) || !std::isfinite(q.z)) continue;
+      if (std::abs(p.z - q.z) > 0.01f * std::abs(p.z)) continue;  // a depth edge, not the surface spacing
+      d.push_back(std::sqrt((p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) + (p.z - q.z) * (p.z - q.z)));
+    }
+  }
+  if (d.empty()) return 0.f;
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
 }
 
 pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl::PointXYZ>& full,
@@ -84,7 +130,13 @@ pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl:
   pcl::PointCloud<pcl::Normal> normals;
   const bool organised = full.height > 1 && full.width > 1;
   pcl::PointCloud<pcl::PointXYZ>::Ptr input(new pcl::PointCloud<pcl::PointXYZ>);
-  const int stride = std::max(1, params.normal_stride);
+  int stride = 1;
+  if (organised && params.max_normal_stride > 1 && params.voxel_size > 0) {
+    const float spacing = sampleSpacing(full);
+    if (spacing > 0) {
+      stride = std::clamp(static_cast<int>(params.voxel_size / spacing), 1, params.max_normal_stride);
+    }
+  }
   if (organised && stride > 1) {
     input->width = (full.width + stride - 1) / stride;
     input->height = (full.height + stride - 1) / stride;

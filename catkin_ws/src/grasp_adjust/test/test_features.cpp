@@ -173,7 +173,10 @@ TEST(Features, FastEvaluatorEqualsBruteForceOnRandomClouds) {
       ASSERT_EQ(fast.value, slow.value) << k;
       ASSERT_EQ(fast.opening, slow.opening) << k;
     }
-    EXPECT_GT(ev.cacheRebuilds(), 10u);
-    EXPECT_LT(ev.cacheRebuilds(), 300u);
+    // Views are both reused (one per yaw, the yaw changes every tenth pose) and built, and evaluate() visits only
+    // a part of the cloud.
+    EXPECT_GT(ev.viewsBuilt(), 10u);
+    EXPECT_LT(ev.viewsBuilt(), 60u);
+    EXPECT_LT(ev.lastVisited(), c.size() / 2);
   }
 }

@@ -83,7 +83,7 @@ TEST(Search, LocalSearchCentresOnOffsetBox) {
   EXPECT_LT(yawError(yawOfGy(best.pose), 0.0), 0.06);
 }
 
-TEST(Search, LocalSearchAlignsToRotatedBox) {
+TEST(Search, TopGraspTurnsUntilFingersClearRotatedBox) {
   Scene scene;
   const double box_yaw = 30.0 * M_PI / 180.0;
   // 7.5 cm wide: at the intended yaw (30 deg off) the fingers hit the top face, aligned they clear it.
@@ -101,6 +101,24 @@ TEST(Search, LocalSearchAlignsToRotatedBox) {
   // alone, which point-count noise of the sampled cloud outweighs at the paper's weights (see README).
   EXPECT_LT(yawError(yawOfGy(best.pose), box_yaw), 16.0 * M_PI / 180.0)
       << "yaw " << yawOfGy(best.pose) * 180 / M_PI << " deg";
+}
+
+TEST(Search, LocalSearchAlignsSideGraspToBoxRotated30Degrees) {
+  // The paper's side experiment: an upright box, narrow side towards the gripper, turned 30 deg. The normals
+  // feature rewards the front face only when it faces the hand squarely.
+  const double box_yaw = 30.0 * M_PI / 180.0;
+  Scene scene;
+  scene.shapes.push_back(boxOnTable(0.0, 0.0, box_yaw, Eigen::Vector3d(0.12, 0.06, 0.14)));
+  Eigen::Vector3d pivot = Eigen::AngleAxisd(box_yaw, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(-0.054, 0, 0);
+  pivot.z() = 0.08;
+  const SearchRun run = runSearch(scene, sideGrasp(pivot, 0.0), SearchMode::kLocal);
+  ASSERT_FALSE(run.outcome.results.empty());
+  const GraspResult& best = run.outcome.results.front();
+  const Eigen::Vector3d gx = best.pose.linear().col(0);
+  const double heading = std::atan2(gx.y(), gx.x());
+  EXPECT_LT(yawError(heading, box_yaw), 3.0 * M_PI / 180.0) << "heading " << heading * 180 / M_PI << " deg";
+  EXPECT_EQ(best.features.collision_points, 0u);
+  EXPECT_GT(best.features.target_points, 50u);
 }
 
 TEST(Search, ObstacleBesideObjectPushesPoseAway) {
@@ -197,4 +215,22 @@ TEST(Search, CropToSearchRegionChangesNothing) {
     EXPECT_EQ(ra.results[i].features.value, rb.results[i].features.value);
     EXPECT_TRUE(ra.results[i].pose.isApprox(rb.results[i].pose));
   }
+}
+
+TEST(Prepare, SampleSpacingAndStrideFollowTheCamera) {
+  // A table 0.25 m below a 640 x 480 camera with f = 320 px: neighbouring pixels lie 0.25 / 320 m apart.
+  Scene scene;
+  const Eigen::Isometry3d camera = grasp_adjust::testing::lookAt({0, 0, 0.25}, {0, 0, 0});
+  const auto near = grasp_adjust::testing::renderCloud(scene, camera, 640, 480, 320.0);
+  EXPECT_NEAR(sampleSpacing(near), 0.25 / 320.0, 0.05e-3);
+  // Stride 3 keeps the 3 mm voxels filled (0.78 mm * 3 < 3 mm): the normals cloud is one third per axis.
+  EXPECT_EQ(computeNormals(near, PrepareParams())->width, (640u + 2) / 3);
+  // Twice as far, the spacing doubles and the stride drops to 1 (1.56 mm * 2 > 3 mm).
+  const auto far =
+      grasp_adjust::testing::renderCloud(scene, grasp_adjust::testing::lookAt({0, 0, 0.5}, {0, 0, 0}), 640, 480, 320.0);
+  EXPECT_EQ(computeNormals(far, PrepareParams())->width, 640u);
+  PrepareParams off;
+  off.max_normal_stride = 1;
+  EXPECT_EQ(computeNormals(near, off)->width, 640u);
+  EXPECT_EQ(sampleSpacing(pcl::PointCloud<pcl::PointXYZ>()), 0.f);
 }

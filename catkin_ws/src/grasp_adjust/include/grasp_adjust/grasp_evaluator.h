@@ -11,6 +11,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace grasp_adjust {
@@ -79,21 +81,29 @@ struct EvaluationParams {
   double table_penalty_per_mm = 10.0;
   /// Margin (m) on each side of the object width seen in the space box when suggesting the opening.
   double opening_margin = 0.01;
-  /// The fast evaluator caches the points around a pose and reuses them for poses within this translation (m)
-  /// and yaw (rad) of it. The default translation covers the +-2 step probes of one descent step (t = 0.002 m);
-  /// a yaw of 0 rebuilds on every rotation probe, which measured faster than a cache wide enough for them, since
-  /// a rotation sweeps the far end of the model by 0.144 m per radian.
-  double cache_translation = 0.008;
-  double cache_yaw = 0.0;
+  /// Cell (m) of the fast evaluator's per-yaw grids.
+  double view_cell = 0.015;
+  /// Per-yaw views kept (least recently used dropped first); a global search visits about 20 yaws.
+  int max_views = 48;
+  /// A yaw gets a view on its view_after-th evaluation; before that, evaluate() rotates only the points in the
+  /// world box around the posed model. A local search uses most yaws a few times only, a global one many times.
+  int view_after = 4;
 };
 
 /**
  * @brief Scores poses against a prepared cloud.
  *
- * evaluate() tests only the points near the posed model: it queries the cloud's octree once for a neighbourhood
- * that holds every box of every pose within EvaluationParams::cache_translation / cache_yaw, then reuses it.
- * evaluateBruteForce() scans every point and is the reference: both give bit-identical features, because they run
- * the same per-point code on the same points in the same order.
+ * A pose's rotation is R = Rz(yaw) R0, so for one yaw the boxes of the model, axis-aligned in frame G, are
+ * axis-aligned in the rotated coordinates q = R^T p of the cloud, and the pose's translation only shifts them there
+ * by c = R^T o. evaluate() therefore keeps, per yaw, a "view": q of every point, sorted into a grid, and scores a pose
+ * by visiting only the grid rows under the model's bounding box. A global search visits few yaws (the start yaws
+ * plus a few rotation steps) many times, so views are shared by all start poses; a yaw that has come only a few times
+ * is evaluated directly from the points in the world box around the posed model (EvaluationParams::view_after).
+ *
+ * evaluateBruteForce() scans every point and is the reference. Both compute p_G = q - c with the same float
+ * arithmetic and sum in fixed point (2^-20 m for the centroid, 2^-20 for the normals terms), which makes the sums
+ * independent of the visiting order: the two give bit-identical features. The fixed point (truncation) changes the
+ * centroid by under 1 um and each normals term by under 1e-6.
  */
 class GraspEvaluator {
  public:
@@ -107,30 +117,54 @@ class GraspEvaluator {
   const GripperModel& model() const { return model_; }
   const PoseFrame& frame() const { return frame_; }
   const PreparedCloud& cloud() const { return *cloud_; }
-  /// Number of evaluate() calls so far, and how many rebuilt the neighbourhood cache.
+  /// Number of evaluate() calls so far, and how many per-yaw views they built.
   size_t evaluations() const { return evaluations_; }
-  size_t cacheRebuilds() const { return rebuilds_; }
+  size_t viewsBuilt() const { return views_built_; }
+  /// Points visited by the last evaluate() (those under the model's bounding box, cell-rounded).
+  size_t lastVisited() const { return last_visited_; }
+  /// Points visited by all evaluate() calls so far.
+  size_t totalVisited() const { return total_visited_; }
 
   /// Indices of the cloud points inside box @p id at state @p s (for debug clouds and tests).
   std::vector<int> pointsInBox(const PoseOffset& s, BoxId id) const;
 
  private:
+  /// The cloud rotated into the axes of frame G at one yaw, sorted into a grid.
+  struct View {
+    double yaw = 0;
+    float rt[9];                             // R^T, row-major
+    std::array<std::vector<float>, 4> data;  // q x, q y, q z, normal component along Gy; in grid order
+    Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+    float cell = 0.02f;
+    Eigen::Array3i dims = Eigen::Array3i::Zero();
+    std::vector<uint32_t> cell_start;  // CSR offsets, one per cell plus one
+    size_t last_use = 0;
+  };
   struct Accumulator;
-  void rebuildCache(const PoseOffset& s);
-  Features finish(const Accumulator& acc, const PoseOffset& s, const Eigen::Isometry3d& pose) const;
+
+  /// R^T of the pose at @p s as floats, and c = R^T o.
+  void rotationOf(const PoseOffset& s, float (&rt)[9], float (&c)[3]) const;
+  /// Builds (or rebuilds the least recently used) view for @p yaw.
+  View& viewFor(double yaw);
+  Features evaluateDirect(const PoseOffset& s, const float (&rt)[9], const float (&c)[3]);
+  void accumulate(size_t n, const float* qx, const float* qy, const float* qz, const float* ngy, const float (&c)[3],
+                  Accumulator& acc) const;
+  Features finish(const Accumulator& acc, const PoseOffset& s) const;
 
   GripperModel model_;
   PreparedCloud::Ptr cloud_;
   PoseFrame frame_;
   EvaluationParams params_;
-  float cache_margin_ = 0;
-  bool cache_valid_ = false;
-  PoseOffset cache_centre_;
-  std::vector<Eigen::Vector3f> cache_points_;
-  std::vector<Eigen::Vector3f> cache_normals_;
-  std::vector<int> scratch_;
+  float boxes_[5][6];  // palm, fingers, space, target as (min x, max x, min y, max y, min z, max z)
+  Box bounds_;         // model_.bounds()
+  std::vector<View> views_;
+  std::array<std::vector<float>, 4> gather_;     // points under the model (evaluate) or being sorted (view build)
+  std::vector<uint32_t> cell_of_, next_;         // scratch of the view build
+  std::unordered_map<double, size_t> yaw_uses_;  // evaluations per yaw without a view
   size_t evaluations_ = 0;
-  size_t rebuilds_ = 0;
+  size_t views_built_ = 0;
+  size_t last_visited_ = 0;
+  size_t total_visited_ = 0;
 };
 
 }  // namespace grasp_adjust

@@ -6,8 +6,10 @@
 
 #include "grasp_adjust/grasp_evaluator.h"
 
+#include <array>
 #include <functional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace grasp_adjust {
@@ -57,7 +59,8 @@ struct SearchOutcome {
   std::vector<GraspResult> results;  ///< viable poses, best first (SINGLE_POSE: the one pose, viable or not)
   size_t candidates = 0;             ///< start poses generated
   size_t candidates_touching = 0;    ///< start poses with points in some box
-  size_t evaluations = 0;
+  size_t evaluations = 0;            ///< poses evaluated
+  size_t revisits = 0;               ///< poses the descent asked for again, answered from the memo
   bool cancelled = false;
 };
 
@@ -80,9 +83,31 @@ std::string validate(const SearchParams& params);
 SearchOutcome search(GraspEvaluator& evaluator, SearchMode mode, const SearchParams& params,
                      const ProgressCallback& progress = {});
 
+/**
+ * @brief Results of the poses already scored in one search. Coordinate descent revisits poses (the probes of a
+ * dimension whose neighbours did not move, and global start poses that converge on the same 2 mm lattice), and a
+ * pose's features cannot change within a search, so a revisit costs a lookup instead of an evaluation. Keys are the
+ * offset rounded to 1 nm and 1 nrad, far below the step sizes, so float rounding along different paths to the same
+ * pose still meets.
+ */
+class PoseMemo {
+ public:
+  /// The result at @p s, evaluated on the first request.
+  const GraspResult& get(GraspEvaluator& evaluator, const PoseOffset& s);
+  size_t hits() const { return hits_; }
+
+ private:
+  using Key = std::array<long long, 4>;
+  struct KeyHash {
+    size_t operator()(const Key& k) const;
+  };
+  std::unordered_map<Key, GraspResult, KeyHash> results_;
+  size_t hits_ = 0;
+};
+
 /// One coordinate-descent step from @p current: each dimension (x, y, z, yaw) in turn, the probes at +-1 and
 /// +-2 steps, keeping the best. Returns true if the cost went down.
-bool descentStep(GraspEvaluator& evaluator, const SearchParams& params, GraspResult& current);
+bool descentStep(GraspEvaluator& evaluator, const SearchParams& params, GraspResult& current, PoseMemo& memo);
 
 /// Whether a result passes the viability test of @p params.
 bool isViable(const Features& f, const SearchParams& params);

@@ -4,11 +4,14 @@
  */
 #pragma once
 
-#include <pcl/octree/octree_search.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <Eigen/Geometry>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
 
 #include <memory>
 #include <string>
@@ -23,12 +26,13 @@ struct PrepareParams {
   double voxel_size = 0.003;
   /// Points lower than table_height + table_margin (m) are table, not object.
   double table_margin = 0.005;
-  /// Octree leaf (m) of the spatial index used by the fast evaluator.
+  /// Cell (m) of the uniform grid index used by the fast evaluator.
   double index_resolution = 0.01;
-  /// Organised clouds: normals on every normal_stride-th row and column only (the other points are dropped).
-  /// Stride 2 quarters the normals time; at the gripper's range (pixel footprint about 0.8 mm at 0.25 m) the
-  /// kept points are still denser than voxel_size, so the prepared cloud barely changes.
-  int normal_stride = 2;
+  /// Organised clouds: normals on every s-th row and column only (the other points are dropped), s the largest
+  /// stride up to max_normal_stride that keeps neighbouring samples no farther apart than voxel_size (measured on
+  /// the cloud). The voxel filter would merge the dropped points anyway; stride 3 cuts the normals time from
+  /// 48 ms to 5 ms on the 640 x 480 benchmark cloud. 1 disables.
+  int max_normal_stride = 4;
   /// Organised clouds: integral-image normals (PCL AVERAGE_3D_GRADIENT) with these settings.
   float normal_max_depth_change = 0.02f;
   float normal_smoothing_size = 10.0f;
@@ -54,8 +58,13 @@ struct Region {
 
 /**
  * @brief The cloud the evaluators read: world-frame points with unit normals (or NaN where none could be
- * estimated), no table points, inside the search region, optionally voxel-filtered, with an octree index.
- * Immutable once built, so one instance may be shared by several searches.
+ * estimated), no table points, inside the search region, optionally voxel-filtered, with a grid index.
+ * Points are stored cell by cell (so a box query is a few contiguous ranges), both as Eigen vectors and as
+ * float arrays for the evaluators' vectorised loop. Immutable once built, so one instance may be shared by
+ * several searches.
+ *
+ * The index is our own flat grid rather than PCL's octree: on the benchmark cloud the octree's boxSearch cost more
+ * than the evaluation it served (see README, "Speed").
  */
 class PreparedCloud {
  public:
@@ -73,18 +82,54 @@ class PreparedCloud {
   double tableHeight() const { return table_height_; }
   const PrepareStats& stats() const { return stats_; }
 
-  /// Indices (ascending) of the points inside the world-frame box [min, max].
-  void boxSearch(const Eigen::Vector3f& min, const Eigen::Vector3f& max, std::vector<int>& indices) const;
+  /// Structure-of-arrays copy: x, y, z, normal x, normal y, normal z.
+  const float* x() const { return soa_[0].data(); }
+  const float* y() const { return soa_[1].data(); }
+  const float* z() const { return soa_[2].data(); }
+  const float* nx() const { return soa_[3].data(); }
+  const float* ny() const { return soa_[4].data(); }
+  const float* nz() const { return soa_[5].data(); }
+
+  /// Calls @p fn(begin, end) for the index range of every grid cell meeting the world box [min, max], in ascending
+  /// index order. The ranges may hold points outside the box (cells are larger than the query's rim).
+  template <class Fn>
+  void forEachCellRange(const Eigen::Vector3f& min, const Eigen::Vector3f& max, Fn&& fn) const {
+    if (points_.empty()) return;
+    Eigen::Array3i lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(0, static_cast<int>(std::floor((min[a] - grid_origin_[a]) / cell_)));
+      hi[a] = std::min(dims_[a] - 1, static_cast<int>(std::floor((max[a] - grid_origin_[a]) / cell_)));
+      if (lo[a] > hi[a]) return;
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k) {
+      for (int j = lo[1]; j <= hi[1]; ++j) {
+        const size_t row = (static_cast<size_t>(k) * dims_[1] + j) * dims_[0];
+        // Cells of one row are contiguous in storage: one range per row.
+        const uint32_t begin = cell_start_[row + lo[0]], end = cell_start_[row + hi[0] + 1];
+        if (begin < end) fn(begin, end);
+      }
+    }
+  }
 
  private:
+  void buildIndex(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3f>& normals,
+                  double resolution);
+
   std::vector<Eigen::Vector3f> points_;
   std::vector<Eigen::Vector3f> normals_;
-  pcl::PointCloud<pcl::PointXYZ>::Ptr xyz_;
-  std::unique_ptr<pcl::octree::OctreePointCloudSearch<pcl::PointXYZ>> octree_;
+  std::array<std::vector<float>, 6> soa_;
+  Eigen::Vector3f grid_origin_ = Eigen::Vector3f::Zero();
+  Eigen::Array3i dims_ = Eigen::Array3i::Zero();
+  float cell_ = 0.01f;
+  std::vector<uint32_t> cell_start_;  // CSR offsets, one per cell plus one
   bool has_table_;
   double table_height_;
   PrepareStats stats_;
 };
+
+/// Median distance between horizontally adjacent valid points of an organised cloud (0 if none), sampled on about
+/// 32 rows: the spacing a stride multiplies.
+float sampleSpacing(const pcl::PointCloud<pcl::PointXYZ>& organised);
 
 /**
  * @brief Normals for a cloud in its sensor frame, oriented towards @p viewpoint (the sensor origin).

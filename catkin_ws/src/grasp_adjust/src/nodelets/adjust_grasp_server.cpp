@@ -86,9 +86,6 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
   search_params_ = s;
   eval_params_.weights.w = {c.w_point_cost,      c.w_normals,          c.w_symmetry,     c.w_centroid_error,
                             c.w_collision_count, c.w_translation_cost, c.w_rotation_cost};
-  // The fast evaluator's cache must cover the two-step probes of one descent step.
-  eval_params_.cache_translation = 4.0 * s.translation_step;
-  eval_params_.cache_yaw = 2.0 * s.rotation_step;
   prepare_params_.voxel_size = c.voxel_size;
   prepare_params_.table_margin = c.table_margin;
   max_cloud_age_ = c.max_cloud_age;
