@@ -39,6 +39,12 @@ inline float normalAlongGy(const float (&r)[9], float nx, float ny, float nz) {
   return std::isfinite(g) ? g : 0.70710678f;
 }
 
+/// floor() for grid indices, inline (std::floor is a library call on baseline x86-64).
+inline int floorToInt(float v) {
+  const int i = static_cast<int>(v);
+  return i - static_cast<int>(v < static_cast<float>(i));
+}
+
 /// q = R^T p, the one rotation of cloud points both evaluators use.
 inline void rotate(const float (&r)[9], float x, float y, float z, float& qx, float& qy, float& qz) {
   qx = r[0] * x + r[1] * y + r[2] * z;
@@ -75,7 +81,7 @@ void kernelChunk(size_t n, const float* __restrict qx, const float* __restrict q
   for (int k = 0; k < 5; ++k) {
     for (int m = 0; m < 6; ++m) lim[k][m] = boxes[k][m];
   }
-  int32_t collision = 0, space = 0, target = 0, q0 = 0, q1 = 0, q2 = 0, q3 = 0, sx = 0, sy = 0, sz = 0, nsum = 0;
+  int32_t collision = 0, space = 0, target = 0, q_up = 0, q_high = 0, q_both = 0, sx = 0, sy = 0, sz = 0, nsum = 0;
   int32_t max_dy = 0;
   for (size_t i = 0; i < n; ++i) {
     const float px = qx[i] - cx, py = qy[i] - cy, pz = qz[i] - cz;
@@ -91,17 +97,17 @@ void kernelChunk(size_t n, const float* __restrict qx, const float* __restrict q
     collision += col;
     space += sp;
     target += tg;
-    const int32_t up = static_cast<int32_t>(py >= ycentre), high = static_cast<int32_t>(pz >= zcentre);
-    q0 += sp & (1 - up) & (1 - high);
-    q1 += sp & up & (1 - high);
-    q2 += sp & (1 - up) & high;
-    q3 += sp & up & high;
+    // Quadrants from three sums: q3 = both, q1 = up - both, q2 = high - both, q0 = space - up - high + both.
+    const int32_t up = sp & static_cast<int32_t>(py >= ycentre), high = sp & static_cast<int32_t>(pz >= zcentre);
+    q_up += up;
+    q_high += high;
+    q_both += up & high;
     // Masks as arithmetic (no branches, so the loop vectorises); points are finite, so p * 0 is exactly 0.
-    const float spf = static_cast<float>(sp);
-    sx += static_cast<int32_t>(px * spf * kCoordScale);
-    sy += static_cast<int32_t>(py * spf * kCoordScale);
-    sz += static_cast<int32_t>(pz * spf * kCoordScale);
-    const int32_t dy = static_cast<int32_t>(std::fabs(py - ycentre) * spf * kCoordScale);
+    const float w = static_cast<float>(sp) * kCoordScale;
+    sx += static_cast<int32_t>(px * w);
+    sy += static_cast<int32_t>(py * w);
+    sz += static_cast<int32_t>(pz * w);
+    const int32_t dy = static_cast<int32_t>(std::fabs(py - ycentre) * w);
     max_dy = max_dy > dy ? max_dy : dy;
     // theta = angle(Gy, n): 1 - cos^2(2 theta - pi/2) = cos^2(2 theta) = (2 cos^2 theta - 1)^2.
     // (A NaN normal was stored as 1/sqrt(2), 45 deg, whose term truncates to 0.)
@@ -109,7 +115,8 @@ void kernelChunk(size_t n, const float* __restrict qx, const float* __restrict q
     const float c2 = 2.f * g * g - 1.f;
     nsum += static_cast<int32_t>(c2 * c2 * static_cast<float>(tg) * kNormalScale);
   }
-  const int32_t counts[7] = {collision, space, target, q0, q1, q2, q3};
+  const int32_t counts[7] = {collision,     space,           target, space - q_up - q_high + q_both,
+                             q_up - q_both, q_high - q_both, q_both};
   for (int k = 0; k < 7; ++k) out.count[k] += counts[k];
   out.sum[0] += sx;
   out.sum[1] += sy;
@@ -343,21 +350,45 @@ Features GraspEvaluator::evaluate(const PoseOffset& s) {
   if (!v.cell_start.empty() && v.cell_start.back() > 0) {
     // The model's bounding box in q is [bounds + c]: gather the grid rows under it, then run the kernel once.
     const Box& b = bounds_;
+    const float inv = 1.0f / v.cell;
     int lo[3], hi[3];
     bool empty = false;
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::max(0, static_cast<int>(std::floor((b.min[a] + c[a] - v.origin[a]) / v.cell)));
-      hi[a] = std::min(v.dims[a] - 1, static_cast<int>(std::floor((b.max[a] + c[a] - v.origin[a]) / v.cell)));
+      lo[a] = std::max(0, floorToInt((b.min[a] + c[a] - v.origin[a]) * inv));
+      hi[a] = std::min(v.dims[a] - 1, floorToInt((b.max[a] + c[a] - v.origin[a]) * inv));
       empty = empty || lo[a] > hi[a];
     }
     if (!empty) {
       size_t count = 0;
+      float* out[4] = {gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data()};
       for (int k = lo[2]; k <= hi[2]; ++k) {
+        // Along Gx a row needs only the boxes that reach its (y, z) cells: fingers and space are thinner than the
+        // palm, so rows beside them stop at the palm front.
+        const float z0 = v.origin[2] + k * v.cell - c[2], z1 = z0 + v.cell;
+        int in_z = 0;
+        for (int box = 0; box < 4; ++box) {  // palm, fingers, space (the target lies inside the space box)
+          if (!(boxes_[box][5] < z0 || boxes_[box][4] > z1)) in_z |= 1 << box;
+        }
+        if (!in_z) continue;
         for (int j = lo[1]; j <= hi[1]; ++j) {
+          const float y0 = v.origin[1] + j * v.cell - c[1], y1 = y0 + v.cell;
+          float xmin = std::numeric_limits<float>::infinity(), xmax = -xmin;
+          for (int box = 0; box < 4; ++box) {
+            if (!(in_z & (1 << box)) || boxes_[box][3] < y0 || boxes_[box][2] > y1) continue;
+            xmin = std::min(xmin, boxes_[box][0]);
+            xmax = std::max(xmax, boxes_[box][1]);
+          }
+          if (xmin > xmax) continue;
+          const int x0 = std::max(lo[0], floorToInt((xmin + c[0] - v.origin[0]) * inv));
+          const int x1 = std::min(hi[0], floorToInt((xmax + c[0] - v.origin[0]) * inv));
+          if (x0 > x1) continue;
           const size_t row = (static_cast<size_t>(k) * v.dims[1] + j) * v.dims[0];
-          const uint32_t begin = v.cell_start[row + lo[0]], end = v.cell_start[row + hi[0] + 1];
+          const uint32_t begin = v.cell_start[row + x0], end = v.cell_start[row + x1 + 1];
+          // Short ranges: a plain loop beats four memmove calls.
           for (int a = 0; a < 4; ++a) {
-            std::copy(v.data[a].begin() + begin, v.data[a].begin() + end, gather_[a].begin() + count);
+            const float* src = v.data[a].data();
+            float* dst = out[a] + count;
+            for (uint32_t i = begin; i < end; ++i) *dst++ = src[i];
           }
           count += end - begin;
         }

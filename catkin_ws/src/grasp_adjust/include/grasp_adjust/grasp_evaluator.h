@@ -82,7 +82,7 @@ struct EvaluationParams {
   /// Margin (m) on each side of the object width seen in the space box when suggesting the opening.
   double opening_margin = 0.01;
   /// Cell (m) of the fast evaluator's per-yaw grids.
-  double view_cell = 0.015;
+  double view_cell = 0.02;
   /// Per-yaw views kept (least recently used dropped first); a global search visits about 20 yaws.
   int max_views = 48;
   /// A yaw gets a view on its view_after-th evaluation; before that, evaluate() rotates only the points in the
