@@ -27,7 +27,7 @@ include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
 # ROS-free core.
-add_library(reactive_tactile_core src/fingertip_layout.cpp)
+add_library(reactive_tactile_core src/fingertip_layout.cpp src/contact_detector.cpp)
 
 # ROS layer.
 add_library(reactive_tactile_nodelets src/nodelets/pressure_markers.cpp src/nodelets/pressure_markers_nodelet.cpp)
@@ -46,7 +46,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
-  catkin_add_gtest(${PROJECT_NAME}_test_core test/test_fingertip_layout.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test_core test/test_fingertip_layout.cpp test/test_contact_detector.cpp)
   target_link_libraries(${PROJECT_NAME}_test_core reactive_tactile_core gtest_main)
   add_rostest_gtest(${PROJECT_NAME}_test_pressure_markers test/pressure_markers.test test/test_pressure_markers.cpp)
   target_link_libraries(${PROJECT_NAME}_test_pressure_markers ${catkin_LIBRARIES})
