@@ -144,8 +144,7 @@ GraspEvaluator::GraspEvaluator(const GripperModel& model, PreparedCloud::Ptr clo
   params_.view_after = std::max(1, params_.view_after);
 }
 
-void GraspEvaluator::rotationOf(const PoseOffset& s, float (&rt)[9], float (&c)[3]) const {
-  const Eigen::Isometry3d pose = frame_.pose(s);
+void GraspEvaluator::rotationOf(const Eigen::Isometry3d& pose, float (&rt)[9], float (&c)[3]) const {
   const Eigen::Matrix3d r = pose.linear().transpose();
   const Eigen::Vector3d co = r * pose.translation();
   for (int i = 0; i < 3; ++i) {
@@ -172,12 +171,12 @@ void GraspEvaluator::accumulate(size_t n, const float* qx, const float* qy, cons
   acc.max_abs_y = std::max(acc.max_abs_y, static_cast<float>(sums.max_dy) / kCoordScale);
 }
 
-Features GraspEvaluator::finish(const Accumulator& acc, const PoseOffset& s) const {
+Features GraspEvaluator::finish(const Accumulator& acc, const PoseOffset& s, const Eigen::Isometry3d& pose) const {
   Features f;
   f.target_points = acc.target;
   f.space_points = acc.space;
   f.collision_points = acc.collision;
-  f.value[kPointCost] = std::pow(static_cast<double>(acc.target), 0.25);
+  f.value[kPointCost] = std::sqrt(std::sqrt(static_cast<double>(acc.target)));
   f.value[kNormals] = static_cast<double>(acc.normals) / static_cast<double>(kNormalScale);
   const unsigned qmin = *std::min_element(acc.quadrant.begin(), acc.quadrant.end());
   const unsigned qmax = *std::max_element(acc.quadrant.begin(), acc.quadrant.end());
@@ -191,12 +190,16 @@ Features GraspEvaluator::finish(const Accumulator& acc, const PoseOffset& s) con
     f.value[kCentroidError] = model_.box(BoxId::kSpace).max.x() - palm_front.x();
   }
   if (cloud_->hasTable()) {
-    const Eigen::Isometry3d pose = frame_.pose(s);
+    // Lowest corner of the palm and fingers: per box, the minimum of a linear function over its corners.
     double lowest = std::numeric_limits<double>::infinity();
     for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger}) {
-      for (const Eigen::Vector3f& c : model_.box(id).corners()) {
-        lowest = std::min(lowest, (pose * c.cast<double>()).z());
+      const Box& b = model_.box(id);
+      double z = pose.translation().z();
+      for (int a = 0; a < 3; ++a) {
+        const double r = pose.linear()(2, a);
+        z += std::min(r * b.min[a], r * b.max[a]);
       }
+      lowest = std::min(lowest, z);
     }
     // Below a micrometre is float rounding of a pose that rests exactly on the table, not a collision.
     const double depth = cloud_->tableHeight() - lowest;
@@ -205,15 +208,17 @@ Features GraspEvaluator::finish(const Accumulator& acc, const PoseOffset& s) con
   f.value[kCollisionCount] = acc.collision + params_.table_penalty_per_mm * f.table_penetration * 1000.0;
   f.value[kTranslationCost] = s.translation.squaredNorm();
   const double phi = std::abs(std::remainder(s.yaw, 2.0 * M_PI));
-  f.value[kRotationCost] = std::pow(phi / M_PI_2, 10.0);
+  const double x = phi / M_PI_2, x2 = x * x, x4 = x2 * x2;
+  f.value[kRotationCost] = x4 * x4 * x2;  // (phi / (pi/2))^10
   const double width = acc.space > 0 ? 2.0 * acc.max_abs_y + 2.0 * params_.opening_margin : model_.maxOpening();
   f.opening = std::min(model_.maxOpening(), width);
   return f;
 }
 
 Features GraspEvaluator::evaluateBruteForce(const PoseOffset& s) const {
+  const Eigen::Isometry3d pose = frame_.pose(s);
   float rt[9], c[3];
-  rotationOf(s, rt, c);
+  rotationOf(pose, rt, c);
   const PreparedCloud& cloud = *cloud_;
   const size_t n = cloud.size();
   std::vector<float> qx(n), qy(n), qz(n), ngy(n);
@@ -223,7 +228,7 @@ Features GraspEvaluator::evaluateBruteForce(const PoseOffset& s) const {
   }
   Accumulator acc;
   accumulate(n, qx.data(), qy.data(), qz.data(), ngy.data(), c, acc);
-  return finish(acc, s);
+  return finish(acc, s, pose);
 }
 
 GraspEvaluator::View& GraspEvaluator::viewFor(double yaw) {
@@ -241,7 +246,7 @@ GraspEvaluator::View& GraspEvaluator::viewFor(double yaw) {
   PoseOffset at;
   at.yaw = yaw;
   float c[3];
-  rotationOf(at, v.rt, c);
+  rotationOf(frame_.pose(at), v.rt, c);
   const PreparedCloud& cloud = *cloud_;
   const size_t n = cloud.size();
   for (auto& d : v.data) d.resize(n);
@@ -301,9 +306,9 @@ GraspEvaluator::View& GraspEvaluator::viewFor(double yaw) {
   return v;
 }
 
-Features GraspEvaluator::evaluateDirect(const PoseOffset& s, const float (&rt)[9], const float (&c)[3]) {
+Features GraspEvaluator::evaluateDirect(const PoseOffset& s, const Eigen::Isometry3d& pose, const float (&rt)[9],
+                                        const float (&c)[3]) {
   // The world box around the posed model (corners in double, grown by 1 mm for the float rotation below).
-  const Eigen::Isometry3d pose = frame_.pose(s);
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity()), hi = -lo;
   for (const Eigen::Vector3f& corner : bounds_.inflated(1e-3f).corners()) {
     const Eigen::Vector3f w = (pose * corner.cast<double>()).cast<float>();
@@ -326,13 +331,14 @@ Features GraspEvaluator::evaluateDirect(const PoseOffset& s, const float (&rt)[9
   accumulate(count, gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data(), c, acc);
   last_visited_ = count;
   total_visited_ += count;
-  return finish(acc, s);
+  return finish(acc, s, pose);
 }
 
 Features GraspEvaluator::evaluate(const PoseOffset& s) {
   ++evaluations_;
+  const Eigen::Isometry3d pose = frame_.pose(s);
   float rt[9], c[3];
-  rotationOf(s, rt, c);
+  rotationOf(pose, rt, c);
   View* found = nullptr;
   for (View& v : views_) {
     if (v.yaw == s.yaw) found = &v;
@@ -340,7 +346,7 @@ Features GraspEvaluator::evaluate(const PoseOffset& s) {
   if (!found) {
     // A view pays for its build only over many poses of one yaw: evaluate directly until the yaw has come often.
     size_t& uses = yaw_uses_[s.yaw];
-    if (++uses < static_cast<size_t>(params_.view_after)) return evaluateDirect(s, rt, c);
+    if (++uses < static_cast<size_t>(params_.view_after)) return evaluateDirect(s, pose, rt, c);
     found = &viewFor(s.yaw);
   }
   View& v = *found;
@@ -398,7 +404,7 @@ Features GraspEvaluator::evaluate(const PoseOffset& s) {
       total_visited_ += count;
     }
   }
-  return finish(acc, s);
+  return finish(acc, s, pose);
 }
 
 std::vector<int> GraspEvaluator::pointsInBox(const PoseOffset& s, BoxId id) const {

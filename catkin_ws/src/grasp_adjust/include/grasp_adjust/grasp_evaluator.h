@@ -142,14 +142,15 @@ class GraspEvaluator {
   };
   struct Accumulator;
 
-  /// R^T of the pose at @p s as floats, and c = R^T o.
-  void rotationOf(const PoseOffset& s, float (&rt)[9], float (&c)[3]) const;
+  /// R^T of @p pose (world_from_gripper) as floats, and c = R^T o.
+  void rotationOf(const Eigen::Isometry3d& pose, float (&rt)[9], float (&c)[3]) const;
   /// Builds (or rebuilds the least recently used) view for @p yaw.
   View& viewFor(double yaw);
-  Features evaluateDirect(const PoseOffset& s, const float (&rt)[9], const float (&c)[3]);
+  Features evaluateDirect(const PoseOffset& s, const Eigen::Isometry3d& pose, const float (&rt)[9],
+                          const float (&c)[3]);
   void accumulate(size_t n, const float* qx, const float* qy, const float* qz, const float* ngy, const float (&c)[3],
                   Accumulator& acc) const;
-  Features finish(const Accumulator& acc, const PoseOffset& s) const;
+  Features finish(const Accumulator& acc, const PoseOffset& s, const Eigen::Isometry3d& pose) const;
 
   GripperModel model_;
   PreparedCloud::Ptr cloud_;
