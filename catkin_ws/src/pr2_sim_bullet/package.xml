@@ -16,6 +16,8 @@
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>eigen</depend>
+  <depend>bullet</depend>
+  <depend>yaml-cpp</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

@@ -1,0 +1,155 @@
+#include "pr2_sim_bullet/scene.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace pr2_sim_bullet {
+
+namespace {
+
+double number(const YAML::Node& node, const std::string& where) {
+  double v;
+  try {
+    v = node.as<double>();
+  } catch (const YAML::Exception&) {
+    throw SceneError(where + ": not a number");
+  }
+  if (!std::isfinite(v)) throw SceneError(where + ": not finite");
+  return v;
+}
+
+Eigen::Vector3d vector3(const YAML::Node& node, const std::string& where) {
+  if (!node.IsSequence() || node.size() != 3) throw SceneError(where + ": expected a list of three numbers");
+  return {number(node[0], where + "[0]"), number(node[1], where + "[1]"), number(node[2], where + "[2]")};
+}
+
+double positive(const YAML::Node& node, const std::string& where) {
+  const double v = number(node, where);
+  if (!(v > 0)) throw SceneError(where + ": must be positive");
+  return v;
+}
+
+void checkKeys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where) {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (!allowed.count(key)) throw SceneError(where + ": unknown field '" + key + "'");
+  }
+}
+
+ObjectDescription parseObject(const YAML::Node& node, const std::string& where) {
+  if (!node.IsMap()) throw SceneError(where + ": expected a map");
+  checkKeys(node, {"name", "shape", "size", "mass", "friction", "colour", "pose"}, where);
+  ObjectDescription o;
+  if (!node["name"]) throw SceneError(where + ": missing field 'name'");
+  o.name = node["name"].as<std::string>();
+  const std::string at = where + " (" + o.name + ")";
+  if (!node["shape"]) throw SceneError(at + ": missing field 'shape'");
+  const std::string shape = node["shape"].as<std::string>();
+  if (!node["size"]) throw SceneError(at + ": missing field 'size'");
+  if (shape == "box") {
+    o.shape = ShapeType::kBox;
+    const YAML::Node s = node["size"];
+    if (!s.IsSequence() || s.size() != 3) throw SceneError(at + ".size: a box needs [x, y, z]");
+    o.size = Eigen::Vector3d(positive(s[0], at + ".size[0]"), positive(s[1], at + ".size[1]"),
+                             positive(s[2], at + ".size[2]"));
+  } else if (shape == "cylinder") {
+    o.shape = ShapeType::kCylinder;
+    const YAML::Node s = node["size"];
+    if (!s.IsMap() || !s["diameter"] || !s["height"]) {
+      throw SceneError(at + ".size: a cylinder needs {diameter, height}");
+    }
+    const double d = positive(s["diameter"], at + ".size.diameter");
+    o.size = Eigen::Vector3d(d, d, positive(s["height"], at + ".size.height"));
+  } else if (shape == "sphere") {
+    o.shape = ShapeType::kSphere;
+    const YAML::Node s = node["size"];
+    if (!s.IsMap() || !s["diameter"]) throw SceneError(at + ".size: a sphere needs {diameter}");
+    o.size.setConstant(positive(s["diameter"], at + ".size.diameter"));
+  } else {
+    throw SceneError(at + ".shape: unknown shape '" + shape + "' (box, cylinder, sphere)");
+  }
+  if (node["mass"]) o.mass = positive(node["mass"], at + ".mass");
+  if (node["friction"]) {
+    o.friction = number(node["friction"], at + ".friction");
+    if (o.friction < 0) throw SceneError(at + ".friction: must not be negative");
+  }
+  if (node["colour"]) {
+    o.colour = vector3(node["colour"], at + ".colour");
+    if ((o.colour.array() < 0).any() || (o.colour.array() > 1).any()) {
+      throw SceneError(at + ".colour: components must lie in [0, 1]");
+    }
+  }
+  if (!node["pose"]) throw SceneError(at + ": missing field 'pose'");
+  const YAML::Node pose = node["pose"];
+  if (!pose.IsMap() || !pose["xyz"]) throw SceneError(at + ".pose: expected {xyz: [x, y, z], rpy: [r, p, y]}");
+  checkKeys(pose, {"xyz", "rpy"}, at + ".pose");
+  const Eigen::Vector3d xyz = vector3(pose["xyz"], at + ".pose.xyz");
+  const Eigen::Vector3d rpy = pose["rpy"] ? vector3(pose["rpy"], at + ".pose.rpy") : Eigen::Vector3d::Zero();
+  o.pose = Eigen::Translation3d(xyz) * Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+           Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
+  return o;
+}
+
+}  // namespace
+
+SceneDescription parseScene(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source + ": malformed YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw SceneError(source + ": expected a map with 'table' and 'objects'");
+  SceneDescription scene;
+  scene.source = source;
+  try {
+    checkKeys(root, {"table", "objects", "settle_time"}, source);
+    if (const YAML::Node t = root["table"]) {
+      const std::string where = source + ": table";
+      if (!t.IsMap()) throw SceneError(where + ": expected a map");
+      checkKeys(t, {"height", "centre", "size", "friction"}, where);
+      if (t["height"]) scene.table.height = number(t["height"], where + ".height");
+      if (t["centre"]) {
+        if (!t["centre"].IsSequence() || t["centre"].size() != 2) throw SceneError(where + ".centre: expected [x, y]");
+        scene.table.centre = {number(t["centre"][0], where + ".centre[0]"),
+                              number(t["centre"][1], where + ".centre[1]")};
+      }
+      if (t["size"]) {
+        if (!t["size"].IsSequence() || t["size"].size() != 2) throw SceneError(where + ".size: expected [x, y]");
+        scene.table.size = {positive(t["size"][0], where + ".size[0]"), positive(t["size"][1], where + ".size[1]")};
+      }
+      if (t["friction"]) scene.table.friction = number(t["friction"], where + ".friction");
+    }
+    if (root["settle_time"]) {
+      scene.settle_time = number(root["settle_time"], source + ": settle_time");
+      if (scene.settle_time < 0) throw SceneError(source + ": settle_time: must not be negative");
+    }
+    const YAML::Node objects = root["objects"];
+    if (objects && !objects.IsSequence()) throw SceneError(source + ": objects: expected a list");
+    std::set<std::string> names;
+    for (size_t i = 0; objects && i < objects.size(); ++i) {
+      ObjectDescription o = parseObject(objects[i], source + ": objects[" + std::to_string(i) + "]");
+      if (!names.insert(o.name).second) {
+        throw SceneError(source + ": objects[" + std::to_string(i) + "] (" + o.name + "): duplicate name");
+      }
+      scene.objects.push_back(o);
+    }
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source + ": " + e.what());
+  }
+  return scene;
+}
+
+SceneDescription loadSceneFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open the scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseScene(text.str(), path);
+}
+
+}  // namespace pr2_sim_bullet

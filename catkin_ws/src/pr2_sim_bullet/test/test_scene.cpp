@@ -1,0 +1,149 @@
+#include "pr2_sim_bullet/scene.h"
+#include "pr2_sim_bullet/world.h"
+
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+
+#include <cmath>
+
+using namespace pr2_sim_bullet;
+
+namespace {
+const char* kBox = R"(
+table: {height: 0.7, centre: [0.5, 0.0], size: [1.0, 0.6], friction: 0.5}
+settle_time: 0.0
+objects:
+  - name: box
+    shape: box
+    size: [0.05, 0.06, 0.08]
+    mass: 0.2
+    pose: {xyz: [0.5, 0.0, 0.76], rpy: [0, 0, 0.3]}
+  - name: can
+    shape: cylinder
+    size: {diameter: 0.065, height: 0.1}
+    mass: 0.305
+    friction: 0.7
+    colour: [1, 0, 0]
+    pose: {xyz: [0.65, 0.1, 0.75]}
+)";
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseScene(text, "bad.yaml");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(Scene, ParsesFields) {
+  const SceneDescription s = parseScene(kBox, "box.yaml");
+  EXPECT_DOUBLE_EQ(s.table.height, 0.7);
+  EXPECT_DOUBLE_EQ(s.table.size.y(), 0.6);
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].shape, ShapeType::kBox);
+  EXPECT_NEAR(s.objects[0].pose.translation().z(), 0.76, 1e-12);
+  EXPECT_NEAR(Eigen::AngleAxisd(s.objects[0].pose.linear()).angle(), 0.3, 1e-9);
+  EXPECT_EQ(s.objects[1].shape, ShapeType::kCylinder);
+  EXPECT_DOUBLE_EQ(s.objects[1].size.x(), 0.065);
+  EXPECT_DOUBLE_EQ(s.objects[1].size.z(), 0.1);
+  EXPECT_DOUBLE_EQ(s.objects[1].friction, 0.7);
+}
+
+TEST(Scene, ErrorsNameTheFileObjectAndField) {
+  EXPECT_NE(errorOf("objects: [").find("bad.yaml: malformed YAML"), std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {name: a, shape: cone, size: [1, 1, 1], pose: {xyz: [0, 0, 1]}}")
+                .find("bad.yaml: objects[0] (a).shape: unknown shape 'cone'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {name: a, shape: box, size: [1, -1, 1], pose: {xyz: [0, 0, 1]}}")
+                .find("objects[0] (a).size[1]: must be positive"),
+            std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {name: a, shape: box, size: [1, 1, 1], pose: {xyz: [0, .nan, 1]}}")
+                .find("(a).pose.xyz[1]: not finite"),
+            std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {name: a, shape: cylinder, size: {diameter: 0.1}, pose: {xyz: [0, 0, 1]}}")
+                .find("(a).size: a cylinder needs {diameter, height}"),
+            std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {name: a, shape: box, size: [1, 1, 1], pose: {xyz: [0, 0, 1]}, mas: 2}")
+                .find("objects[0]: unknown field 'mas'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {name: a, shape: box, size: [1, 1, 1], pose: {xyz: [0, 0, 1]}}\n"
+                    "  - {name: a, shape: box, size: [1, 1, 1], pose: {xyz: [0, 0, 3]}}")
+                .find("objects[1] (a): duplicate name"),
+            std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {name: a, shape: box, size: [1, 1, 1]}").find("(a): missing field 'pose'"),
+            std::string::npos);
+  EXPECT_THROW(loadSceneFile("/nonexistent/scene.yaml"), SceneError);
+}
+
+TEST(World, ObjectsRestOnTheTable) {
+  World world;
+  SceneDescription s = parseScene(kBox, "box.yaml");
+  s.objects[0].pose.translation().z() = 0.7 + 0.04 + 0.02;  // dropped from 2 cm
+  world.load(s);
+  world.step(480);  // 2 s
+  EXPECT_NEAR(world.objectPose("box").translation().z(), 0.7 + 0.04, 1e-3);
+  EXPECT_NEAR(world.objectPose("can").translation().z(), 0.7 + 0.05, 1e-3);
+  EXPECT_LT(world.objectLinearVelocity("box").norm(), 1e-3);
+  // The can stays upright.
+  EXPECT_GT(world.objectPose("can").linear()(2, 2), 0.999);
+  EXPECT_NEAR(world.time(), 2.0, 1e-9);
+  EXPECT_THROW(world.objectPose("nothing"), std::out_of_range);
+}
+
+TEST(World, DeterministicForTheSameScene) {
+  SceneDescription s = parseScene(kBox, "box.yaml");
+  s.objects[0].pose.translation().z() = 0.8;
+  World a, b;
+  a.load(s);
+  b.load(s);
+  a.step(300);
+  b.step(300);
+  EXPECT_EQ(a.objectPose("box").matrix(), b.objectPose("box").matrix());
+  EXPECT_EQ(a.objectPose("can").matrix(), b.objectPose("can").matrix());
+}
+
+TEST(World, InterpenetratingSceneIsRejectedAndTheOldOneKept) {
+  World world;
+  world.load(parseScene(kBox, "box.yaml"));
+  SceneDescription bad = parseScene(kBox, "overlap.yaml");
+  bad.objects[1].pose.translation() = bad.objects[0].pose.translation() + Eigen::Vector3d(0.02, 0, 0);
+  try {
+    world.load(bad);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("overlap.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("box"), std::string::npos) << m;
+    EXPECT_NE(m.find("can"), std::string::npos) << m;
+  }
+  EXPECT_EQ(world.scene().source, "box.yaml");
+  EXPECT_NEAR(world.objectPose("can").translation().x(), 0.65, 1e-6);  // Bullet stores floats
+  world.step(10);                                                      // still runs
+}
+
+TEST(World, LibraryScenesLoadAndSettleOnTheTable) {
+  const std::string dir = std::string(SCENES_DIR);
+  DIR* d = opendir(dir.c_str());
+  ASSERT_NE(d, nullptr) << dir;
+  int count = 0;
+  while (dirent* e = readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.size() < 5 || name.substr(name.size() - 5) != ".yaml") continue;
+    ++count;
+    SCOPED_TRACE(name);
+    World world;
+    const SceneDescription s = loadSceneFile(dir + "/" + name);
+    ASSERT_NO_THROW(world.load(s));
+    world.step(240);
+    for (const ObjectDescription& o : s.objects) {
+      const Eigen::Isometry3d p = world.objectPose(o.name);
+      EXPECT_GT(p.translation().z(), s.table.height) << o.name;
+      EXPECT_LT(world.objectLinearVelocity(o.name).norm(), 0.01) << o.name << " still moving";
+    }
+  }
+  closedir(d);
+  EXPECT_GE(count, 5);
+}
