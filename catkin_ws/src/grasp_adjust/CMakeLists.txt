@@ -34,7 +34,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${PCL_I
 
 # ROS-free core: box model, features, evaluators, search.
 add_library(grasp_adjust_core
-  src/gripper_model.cpp src/prepared_cloud.cpp src/grasp_evaluator.cpp src/grasp_search.cpp)
+  src/cell_grid.cpp src/gripper_model.cpp src/prepared_cloud.cpp src/grasp_evaluator.cpp src/grasp_search.cpp)
 target_link_libraries(grasp_adjust_core ${PCL_LIBRARIES} yaml-cpp)
 # No FMA contraction: the fast and brute-force evaluators must round alike (they are compared bit for bit).
 target_compile_options(grasp_adjust_core PRIVATE -ffp-contract=off)

@@ -39,12 +39,6 @@ inline float normalAlongGy(const float (&r)[9], float nx, float ny, float nz) {
   return std::isfinite(g) ? g : 0.70710678f;
 }
 
-/// floor() for grid indices, inline (std::floor is a library call on baseline x86-64).
-inline int floorToInt(float v) {
-  const int i = static_cast<int>(v);
-  return i - static_cast<int>(v < static_cast<float>(i));
-}
-
 /// q = R^T p, the one rotation of cloud points both evaluators use.
 inline void rotate(const float (&r)[9], float x, float y, float z, float& qx, float& qy, float& qz) {
   qx = r[0] * x + r[1] * y + r[2] * z;
@@ -256,48 +250,14 @@ GraspEvaluator::View& GraspEvaluator::viewFor(double yaw) {
   float* qz = gather_[2].data();
   float* ngy = gather_[3].data();
   const float *x = cloud.x(), *y = cloud.y(), *z = cloud.z(), *nx = cloud.nx(), *ny = cloud.ny(), *nz = cloud.nz();
-  float lo[3] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
-                 std::numeric_limits<float>::infinity()};
-  float hi[3] = {-lo[0], -lo[1], -lo[2]};
   for (size_t i = 0; i < n; ++i) {
     rotate(v.rt, x[i], y[i], z[i], qx[i], qy[i], qz[i]);
     ngy[i] = normalAlongGy(v.rt, nx[i], ny[i], nz[i]);
-    lo[0] = std::min(lo[0], qx[i]);
-    lo[1] = std::min(lo[1], qy[i]);
-    lo[2] = std::min(lo[2], qz[i]);
-    hi[0] = std::max(hi[0], qx[i]);
-    hi[1] = std::max(hi[1], qy[i]);
-    hi[2] = std::max(hi[2], qz[i]);
   }
-  if (n == 0) {
-    v.dims.setZero();
-    v.cell_start.assign(1, 0);
-    return v;
-  }
-  // Grid over q, cells grown if needed to keep it below 2^20 cells.
-  float cell = static_cast<float>(params_.view_cell);
-  for (;;) {
-    for (int a = 0; a < 3; ++a) v.dims[a] = static_cast<int>(std::floor((hi[a] - lo[a]) / cell)) + 1;
-    if (static_cast<double>(v.dims[0]) * v.dims[1] * v.dims[2] <= (1 << 20)) break;
-    cell *= 2.0f;
-  }
-  v.origin = Eigen::Vector3f(lo[0], lo[1], lo[2]);
-  v.cell = cell;
-  const size_t cells = static_cast<size_t>(v.dims[0]) * v.dims[1] * v.dims[2];
-  cell_of_.resize(n);
-  v.cell_start.assign(cells + 1, 0);
-  const float inv = 1.0f / cell;
-  for (size_t i = 0; i < n; ++i) {
-    const int kx = std::min(v.dims[0] - 1, static_cast<int>((qx[i] - lo[0]) * inv));
-    const int ky = std::min(v.dims[1] - 1, static_cast<int>((qy[i] - lo[1]) * inv));
-    const int kz = std::min(v.dims[2] - 1, static_cast<int>((qz[i] - lo[2]) * inv));
-    cell_of_[i] = static_cast<uint32_t>((static_cast<size_t>(kz) * v.dims[1] + ky) * v.dims[0] + kx);
-    ++v.cell_start[cell_of_[i] + 1];
-  }
-  for (size_t k = 0; k < cells; ++k) v.cell_start[k + 1] += v.cell_start[k];
-  next_.assign(v.cell_start.begin(), v.cell_start.end() - 1);
-  for (size_t i = 0; i < n; ++i) {
-    const uint32_t slot = next_[cell_of_[i]]++;
+  // Grid over q, at most 2^20 cells.
+  v.grid.build(n, qx, qy, qz, static_cast<float>(params_.view_cell), size_t{1} << 20, order_);
+  for (size_t slot = 0; slot < order_.size(); ++slot) {
+    const uint32_t i = order_[slot];
     v.data[0][slot] = qx[i];
     v.data[1][slot] = qy[i];
     v.data[2][slot] = qz[i];
@@ -353,16 +313,16 @@ Features GraspEvaluator::evaluate(const PoseOffset& s) {
   v.last_use = evaluations_;
   Accumulator acc;
   last_visited_ = 0;
-  if (!v.cell_start.empty() && v.cell_start.back() > 0) {
+  if (!v.grid.empty()) {
     // The model's bounding box in q is [bounds + c]: gather the grid rows under it, then run the kernel once.
+    const CellGrid& g = v.grid;
     const Box& b = bounds_;
-    const float inv = 1.0f / v.cell;
     int lo[3], hi[3];
     bool empty = false;
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::max(0, floorToInt((b.min[a] + c[a] - v.origin[a]) * inv));
-      hi[a] = std::min(v.dims[a] - 1, floorToInt((b.max[a] + c[a] - v.origin[a]) * inv));
-      empty = empty || lo[a] > hi[a];
+      empty = empty || b.max[a] + c[a] < g.origin[a] || b.min[a] + c[a] > g.origin[a] + g.dims[a] * g.cell;
+      lo[a] = g.cellOf(b.min[a] + c[a], a);
+      hi[a] = g.cellOf(b.max[a] + c[a], a);
     }
     if (!empty) {
       size_t count = 0;
@@ -370,14 +330,14 @@ Features GraspEvaluator::evaluate(const PoseOffset& s) {
       for (int k = lo[2]; k <= hi[2]; ++k) {
         // Along Gx a row needs only the boxes that reach its (y, z) cells: fingers and space are thinner than the
         // palm, so rows beside them stop at the palm front.
-        const float z0 = v.origin[2] + k * v.cell - c[2], z1 = z0 + v.cell;
+        const float z0 = g.origin[2] + k * g.cell - c[2], z1 = z0 + g.cell;
         int in_z = 0;
         for (int box = 0; box < 4; ++box) {  // palm, fingers, space (the target lies inside the space box)
           if (!(boxes_[box][5] < z0 || boxes_[box][4] > z1)) in_z |= 1 << box;
         }
         if (!in_z) continue;
         for (int j = lo[1]; j <= hi[1]; ++j) {
-          const float y0 = v.origin[1] + j * v.cell - c[1], y1 = y0 + v.cell;
+          const float y0 = g.origin[1] + j * g.cell - c[1], y1 = y0 + g.cell;
           float xmin = std::numeric_limits<float>::infinity(), xmax = -xmin;
           for (int box = 0; box < 4; ++box) {
             if (!(in_z & (1 << box)) || boxes_[box][3] < y0 || boxes_[box][2] > y1) continue;
@@ -385,11 +345,10 @@ Features GraspEvaluator::evaluate(const PoseOffset& s) {
             xmax = std::max(xmax, boxes_[box][1]);
           }
           if (xmin > xmax) continue;
-          const int x0 = std::max(lo[0], floorToInt((xmin + c[0] - v.origin[0]) * inv));
-          const int x1 = std::min(hi[0], floorToInt((xmax + c[0] - v.origin[0]) * inv));
+          const int x0 = std::max(lo[0], g.cellOf(xmin + c[0], 0));
+          const int x1 = std::min(hi[0], g.cellOf(xmax + c[0], 0));
           if (x0 > x1) continue;
-          const size_t row = (static_cast<size_t>(k) * v.dims[1] + j) * v.dims[0];
-          const uint32_t begin = v.cell_start[row + x0], end = v.cell_start[row + x1 + 1];
+          const uint32_t begin = g.offset(x0, j, k), end = g.endOffset(x1, j, k);
           // Short ranges: a plain loop beats four memmove calls.
           for (int a = 0; a < 4; ++a) {
             const float* src = v.data[a].data();

@@ -66,43 +66,24 @@ PreparedCloud::PreparedCloud(const pcl::PointCloud<pcl::PointNormal>& world_clou
 
 void PreparedCloud::buildIndex(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3f>& normals,
                                double resolution) {
-  if (points.empty()) return;
-  Eigen::Vector3f lo = points.front(), hi = points.front();
-  for (const Eigen::Vector3f& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  // Grow the cell until the grid stays below 2^22 cells, so an odd wide cloud cannot exhaust memory.
-  cell_ = static_cast<float>(std::max(1e-3, resolution));
-  for (;;) {
-    dims_ = ((hi - lo) / cell_).array().floor().cast<int>() + 1;
-    if (static_cast<double>(dims_[0]) * dims_[1] * dims_[2] <= (1 << 22)) break;
-    cell_ *= 2.0f;
-  }
-  grid_origin_ = lo;
-  const size_t cells = static_cast<size_t>(dims_[0]) * dims_[1] * dims_[2];
-  std::vector<uint32_t> cell_of(points.size());
-  cell_start_.assign(cells + 1, 0);
+  std::vector<float> x(points.size()), y(points.size()), z(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Array3i c = ((points[i] - lo) / cell_).array().floor().cast<int>().min(dims_ - 1);
-    cell_of[i] = static_cast<uint32_t>((static_cast<size_t>(c[2]) * dims_[1] + c[1]) * dims_[0] + c[0]);
-    ++cell_start_[cell_of[i] + 1];
+    x[i] = points[i].x();
+    y[i] = points[i].y();
+    z[i] = points[i].z();
   }
-  for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  // Counting sort by cell, stable, so points keep their input order within a cell.
-  std::vector<uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
+  // At most 2^22 cells, so an odd wide cloud cannot exhaust memory.
+  std::vector<uint32_t> order;
+  grid_.build(points.size(), x.data(), y.data(), z.data(), static_cast<float>(resolution), size_t{1} << 22, order);
   points_.resize(points.size());
   normals_.resize(points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    const uint32_t slot = next[cell_of[i]]++;
-    points_[slot] = points[i];
-    normals_[slot] = normals[i];
-  }
-  for (auto& a : soa_) a.resize(points_.size());
-  for (size_t i = 0; i < points_.size(); ++i) {
+  for (auto& a : soa_) a.resize(points.size());
+  for (size_t slot = 0; slot < order.size(); ++slot) {
+    points_[slot] = points[order[slot]];
+    normals_[slot] = normals[order[slot]];
     for (int a = 0; a < 3; ++a) {
-      soa_[a][i] = points_[i][a];
-      soa_[3 + a][i] = normals_[i][a];
+      soa_[a][slot] = points_[slot][a];
+      soa_[3 + a][slot] = normals_[slot][a];
     }
   }
 }

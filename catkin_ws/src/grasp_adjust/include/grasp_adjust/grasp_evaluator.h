@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include "grasp_adjust/cell_grid.h"
 #include "grasp_adjust/gripper_model.h"
 #include "grasp_adjust/prepared_cloud.h"
 
@@ -134,10 +135,7 @@ class GraspEvaluator {
     double yaw = 0;
     float rt[9];                             // R^T, row-major
     std::array<std::vector<float>, 4> data;  // q x, q y, q z, normal component along Gy; in grid order
-    Eigen::Vector3f origin = Eigen::Vector3f::Zero();
-    float cell = 0.02f;
-    Eigen::Array3i dims = Eigen::Array3i::Zero();
-    std::vector<uint32_t> cell_start;  // CSR offsets, one per cell plus one
+    CellGrid grid;
     size_t last_use = 0;
   };
   struct Accumulator;
@@ -160,7 +158,7 @@ class GraspEvaluator {
   Box bounds_;         // model_.bounds()
   std::vector<View> views_;
   std::array<std::vector<float>, 4> gather_;     // points under the model (evaluate) or being sorted (view build)
-  std::vector<uint32_t> cell_of_, next_;         // scratch of the view build
+  std::vector<uint32_t> order_;                  // scratch of the view build
   std::unordered_map<double, size_t> yaw_uses_;  // evaluations per yaw without a view
   size_t evaluations_ = 0;
   size_t views_built_ = 0;

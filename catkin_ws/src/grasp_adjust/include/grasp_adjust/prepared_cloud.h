@@ -4,6 +4,8 @@
  */
 #pragma once
 
+#include "grasp_adjust/cell_grid.h"
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -94,18 +96,18 @@ class PreparedCloud {
   /// index order. The ranges may hold points outside the box (cells are larger than the query's rim).
   template <class Fn>
   void forEachCellRange(const Eigen::Vector3f& min, const Eigen::Vector3f& max, Fn&& fn) const {
-    if (points_.empty()) return;
-    Eigen::Array3i lo, hi;
+    if (grid_.empty()) return;
+    int lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::max(0, static_cast<int>(std::floor((min[a] - grid_origin_[a]) / cell_)));
-      hi[a] = std::min(dims_[a] - 1, static_cast<int>(std::floor((max[a] - grid_origin_[a]) / cell_)));
-      if (lo[a] > hi[a]) return;
+      // Outside the grid on an axis: nothing there.
+      if (max[a] < grid_.origin[a] || min[a] > grid_.origin[a] + grid_.dims[a] * grid_.cell) return;
+      lo[a] = grid_.cellOf(min[a], a);
+      hi[a] = grid_.cellOf(max[a], a);
     }
     for (int k = lo[2]; k <= hi[2]; ++k) {
       for (int j = lo[1]; j <= hi[1]; ++j) {
-        const size_t row = (static_cast<size_t>(k) * dims_[1] + j) * dims_[0];
         // Cells of one row are contiguous in storage: one range per row.
-        const uint32_t begin = cell_start_[row + lo[0]], end = cell_start_[row + hi[0] + 1];
+        const uint32_t begin = grid_.offset(lo[0], j, k), end = grid_.endOffset(hi[0], j, k);
         if (begin < end) fn(begin, end);
       }
     }
@@ -118,10 +120,7 @@ class PreparedCloud {
   std::vector<Eigen::Vector3f> points_;
   std::vector<Eigen::Vector3f> normals_;
   std::array<std::vector<float>, 6> soa_;
-  Eigen::Vector3f grid_origin_ = Eigen::Vector3f::Zero();
-  Eigen::Array3i dims_ = Eigen::Array3i::Zero();
-  float cell_ = 0.01f;
-  std::vector<uint32_t> cell_start_;  // CSR offsets, one per cell plus one
+  CellGrid grid_;
   bool has_table_;
   double table_height_;
   PrepareStats stats_;
