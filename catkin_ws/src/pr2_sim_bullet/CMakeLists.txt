@@ -25,7 +25,7 @@ include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS})
 
 # ROS-free core.
-add_library(pr2_sim_bullet_core src/camera_model.cpp src/scene.cpp src/world.cpp)
+add_library(pr2_sim_bullet_core src/camera_model.cpp src/scene.cpp src/scene_generator.cpp src/world.cpp)
 target_link_libraries(pr2_sim_bullet_core ${BULLET_LIBRARIES} yaml-cpp)
 
 # ROS layer.
@@ -46,7 +46,8 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   find_package(OpenCV REQUIRED COMPONENTS core calib3d)
   roslaunch_add_file_check(launch)
-  catkin_add_gtest(${PROJECT_NAME}_test_core test/test_camera_model.cpp test/test_scene.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test_core test/test_camera_model.cpp test/test_scene.cpp
+    test/test_scene_generator.cpp)
   target_compile_definitions(${PROJECT_NAME}_test_core PRIVATE SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
   target_include_directories(${PROJECT_NAME}_test_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_core pr2_sim_bullet_core ${OpenCV_LIBRARIES} gtest_main)

@@ -51,7 +51,10 @@ struct World::Impl {
     motion_states.push_back(std::make_unique<btDefaultMotionState>(toBullet(pose)));
     btRigidBody::btRigidBodyConstructionInfo info(mass, motion_states.back().get(), shape.get(), inertia);
     info.m_friction = friction;
-    info.m_rollingFriction = 0.0;
+    // A little rolling and spinning resistance (m), so that cans and balls come to rest on a flat table as real
+    // ones do instead of rolling for ever.
+    info.m_rollingFriction = mass > 0 ? 0.0005 : 0.0;
+    info.m_spinningFriction = mass > 0 ? 0.0005 : 0.0;
     bodies.push_back(std::make_unique<btRigidBody>(info));
     btRigidBody* body = bodies.back().get();
     body->setUserIndex(static_cast<int>(body_names.size()));
