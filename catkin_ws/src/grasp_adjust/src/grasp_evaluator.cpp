@@ -294,76 +294,118 @@ Features GraspEvaluator::evaluateDirect(const PoseOffset& s, const Eigen::Isomet
   return finish(acc, s, pose);
 }
 
-Features GraspEvaluator::evaluate(const PoseOffset& s) {
-  ++evaluations_;
-  const Eigen::Isometry3d pose = frame_.pose(s);
-  float rt[9], c[3];
-  rotationOf(pose, rt, c);
-  View* found = nullptr;
-  for (View& v : views_) {
-    if (v.yaw == s.yaw) found = &v;
+size_t GraspEvaluator::gatherView(const View& v, const float (&cmin)[3], const float (&cmax)[3]) {
+  // Every pose with c in [cmin, cmax] has its boxes in q within [box + cmin, box + cmax]: gather the grid rows under
+  // that, reading along Gx only the boxes that reach each row's (y, z) cells (fingers and space are thinner than the
+  // palm, so rows beside them stop at the palm front).
+  if (v.grid.empty()) return 0;
+  const CellGrid& g = v.grid;
+  const Box& b = bounds_;
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    if (b.max[a] + cmax[a] < g.origin[a] || b.min[a] + cmin[a] > g.origin[a] + g.dims[a] * g.cell) return 0;
+    lo[a] = g.cellOf(b.min[a] + cmin[a], a);
+    hi[a] = g.cellOf(b.max[a] + cmax[a], a);
   }
-  if (!found) {
-    // A view pays for its build only over many poses of one yaw: evaluate directly until the yaw has come often.
-    size_t& uses = yaw_uses_[s.yaw];
-    if (++uses < static_cast<size_t>(params_.view_after)) return evaluateDirect(s, pose, rt, c);
-    found = &viewFor(s.yaw);
-  }
-  View& v = *found;
-  v.last_use = evaluations_;
-  Accumulator acc;
-  last_visited_ = 0;
-  if (!v.grid.empty()) {
-    // The model's bounding box in q is [bounds + c]: gather the grid rows under it, then run the kernel once.
-    const CellGrid& g = v.grid;
-    const Box& b = bounds_;
-    int lo[3], hi[3];
-    bool empty = false;
-    for (int a = 0; a < 3; ++a) {
-      empty = empty || b.max[a] + c[a] < g.origin[a] || b.min[a] + c[a] > g.origin[a] + g.dims[a] * g.cell;
-      lo[a] = g.cellOf(b.min[a] + c[a], a);
-      hi[a] = g.cellOf(b.max[a] + c[a], a);
+  size_t count = 0;
+  float* out[4] = {gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data()};
+  for (int k = lo[2]; k <= hi[2]; ++k) {
+    const float z0 = g.origin[2] + k * g.cell, z1 = z0 + g.cell;
+    int in_z = 0;
+    for (int box = 0; box < 4; ++box) {  // palm, fingers, space (the target lies inside the space box)
+      if (!(boxes_[box][5] + cmax[2] < z0 || boxes_[box][4] + cmin[2] > z1)) in_z |= 1 << box;
     }
-    if (!empty) {
-      size_t count = 0;
-      float* out[4] = {gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data()};
-      for (int k = lo[2]; k <= hi[2]; ++k) {
-        // Along Gx a row needs only the boxes that reach its (y, z) cells: fingers and space are thinner than the
-        // palm, so rows beside them stop at the palm front.
-        const float z0 = g.origin[2] + k * g.cell - c[2], z1 = z0 + g.cell;
-        int in_z = 0;
-        for (int box = 0; box < 4; ++box) {  // palm, fingers, space (the target lies inside the space box)
-          if (!(boxes_[box][5] < z0 || boxes_[box][4] > z1)) in_z |= 1 << box;
-        }
-        if (!in_z) continue;
-        for (int j = lo[1]; j <= hi[1]; ++j) {
-          const float y0 = g.origin[1] + j * g.cell - c[1], y1 = y0 + g.cell;
-          float xmin = std::numeric_limits<float>::infinity(), xmax = -xmin;
-          for (int box = 0; box < 4; ++box) {
-            if (!(in_z & (1 << box)) || boxes_[box][3] < y0 || boxes_[box][2] > y1) continue;
-            xmin = std::min(xmin, boxes_[box][0]);
-            xmax = std::max(xmax, boxes_[box][1]);
-          }
-          if (xmin > xmax) continue;
-          const int x0 = std::max(lo[0], g.cellOf(xmin + c[0], 0));
-          const int x1 = std::min(hi[0], g.cellOf(xmax + c[0], 0));
-          if (x0 > x1) continue;
-          const uint32_t begin = g.offset(x0, j, k), end = g.endOffset(x1, j, k);
-          // Short ranges: a plain loop beats four memmove calls.
-          for (int a = 0; a < 4; ++a) {
-            const float* src = v.data[a].data();
-            float* dst = out[a] + count;
-            for (uint32_t i = begin; i < end; ++i) *dst++ = src[i];
-          }
-          count += end - begin;
-        }
+    if (!in_z) continue;
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      const float y0 = g.origin[1] + j * g.cell, y1 = y0 + g.cell;
+      float xmin = std::numeric_limits<float>::infinity(), xmax = -xmin;
+      for (int box = 0; box < 4; ++box) {
+        if (!(in_z & (1 << box)) || boxes_[box][3] + cmax[1] < y0 || boxes_[box][2] + cmin[1] > y1) continue;
+        xmin = std::min(xmin, boxes_[box][0]);
+        xmax = std::max(xmax, boxes_[box][1]);
       }
-      accumulate(count, gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data(), c, acc);
-      last_visited_ = count;
-      total_visited_ += count;
+      if (xmin > xmax) continue;
+      const int x0 = std::max(lo[0], g.cellOf(xmin + cmin[0], 0));
+      const int x1 = std::min(hi[0], g.cellOf(xmax + cmax[0], 0));
+      if (x0 > x1) continue;
+      const uint32_t begin = g.offset(x0, j, k), end = g.endOffset(x1, j, k);
+      // Short ranges: a plain loop beats four memmove calls.
+      for (int a = 0; a < 4; ++a) {
+        const float* src = v.data[a].data();
+        float* dst = out[a] + count;
+        for (uint32_t i = begin; i < end; ++i) *dst++ = src[i];
+      }
+      count += end - begin;
     }
   }
-  return finish(acc, s, pose);
+  return count;
+}
+
+GraspEvaluator::View* GraspEvaluator::viewToUse(double yaw, size_t poses) {
+  for (View& v : views_) {
+    if (v.yaw == yaw) return &v;
+  }
+  // A view pays for its build only over many poses of one yaw: evaluate directly until the yaw has come often.
+  size_t& uses = yaw_uses_[yaw];
+  uses += poses;
+  if (uses < static_cast<size_t>(params_.view_after)) return nullptr;
+  return &viewFor(yaw);
+}
+
+Features GraspEvaluator::evaluate(const PoseOffset& s) {
+  std::vector<Features> out;
+  evaluateSameYaw({s}, out);
+  return out.front();
+}
+
+void GraspEvaluator::evaluateSameYaw(const std::vector<PoseOffset>& poses, std::vector<Features>& out) {
+  out.clear();
+  if (poses.empty()) return;
+  const bool same_yaw =
+      std::all_of(poses.begin(), poses.end(), [&](const PoseOffset& p) { return p.yaw == poses.front().yaw; });
+  if (!same_yaw) {
+    std::vector<Features> one;
+    for (const PoseOffset& s : poses) {
+      evaluateSameYaw({s}, one);
+      out.push_back(one.front());
+    }
+    return;
+  }
+  evaluations_ += poses.size();
+  View* v = viewToUse(poses.front().yaw, poses.size());
+  std::vector<Eigen::Isometry3d> pose(poses.size());
+  std::vector<std::array<float, 3>> c(poses.size());
+  float rt[9];
+  for (size_t k = 0; k < poses.size(); ++k) {
+    pose[k] = frame_.pose(poses[k]);
+    float ck[3];
+    rotationOf(pose[k], rt, ck);
+    c[k] = {ck[0], ck[1], ck[2]};
+    if (!v) out.push_back(evaluateDirect(poses[k], pose[k], rt, ck));
+  }
+  if (!v) return;
+  v->last_use = evaluations_;
+  // One gather under the union of the poses' boxes, then one kernel run per pose over it: each run still sums
+  // exactly the points in its own boxes, so the features are those of single evaluations.
+  float cmin[3], cmax[3];
+  for (int a = 0; a < 3; ++a) {
+    cmin[a] = cmax[a] = c[0][a];
+    for (const auto& ck : c) {
+      cmin[a] = std::min(cmin[a], ck[a]);
+      cmax[a] = std::max(cmax[a], ck[a]);
+    }
+  }
+  const size_t count = gatherView(*v, cmin, cmax);
+  for (size_t k = 0; k < poses.size(); ++k) {
+    Accumulator acc;
+    const float ck[3] = {c[k][0], c[k][1], c[k][2]};
+    if (count > 0) {
+      accumulate(count, gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data(), ck, acc);
+    }
+    last_visited_ = count;
+    total_visited_ += count;
+    out.push_back(finish(acc, poses[k], pose[k]));
+  }
 }
 
 std::vector<int> GraspEvaluator::pointsInBox(const PoseOffset& s, BoxId id) const {

@@ -71,15 +71,25 @@ GraspResult evaluateResult(GraspEvaluator& ev, const PoseOffset& s) {
 }
 }  // namespace
 
+PoseMemo::Key PoseMemo::keyOf(const PoseOffset& s) {
+  return {std::llround(s.translation.x() * 1e9), std::llround(s.translation.y() * 1e9),
+          std::llround(s.translation.z() * 1e9), std::llround(s.yaw * 1e9)};
+}
+
+const GraspResult* PoseMemo::find(const PoseOffset& s, bool count_revisit) {
+  auto found = results_.find(keyOf(s));
+  if (found == results_.end()) return nullptr;
+  hits_ += count_revisit ? 1 : 0;
+  return &found->second;
+}
+
+const GraspResult& PoseMemo::put(const PoseOffset& s, const GraspResult& r) {
+  return results_.insert_or_assign(keyOf(s), r).first->second;
+}
+
 const GraspResult& PoseMemo::get(GraspEvaluator& ev, const PoseOffset& s) {
-  const Key key = {std::llround(s.translation.x() * 1e9), std::llround(s.translation.y() * 1e9),
-                   std::llround(s.translation.z() * 1e9), std::llround(s.yaw * 1e9)};
-  auto found = results_.find(key);
-  if (found != results_.end()) {
-    ++hits_;
-    return found->second;
-  }
-  return results_.emplace(key, evaluateResult(ev, s)).first->second;
+  if (const GraspResult* r = find(s)) return *r;
+  return put(s, evaluateResult(ev, s));
 }
 
 size_t PoseMemo::KeyHash::operator()(const Key& k) const {
@@ -91,19 +101,37 @@ size_t PoseMemo::KeyHash::operator()(const Key& k) const {
 bool descentStep(GraspEvaluator& ev, const SearchParams& params, GraspResult& current, PoseMemo& memo) {
   bool improved = false;
   static constexpr int kProbes[4] = {-2, -1, 1, 2};
+  std::vector<PoseOffset> fresh;
+  std::vector<Features> features;
   for (int dim = 0; dim < 4; ++dim) {
-    GraspResult best = current;
-    for (int k : kProbes) {
-      PoseOffset s = current.offset;
+    PoseOffset probe[4];
+    for (int p = 0; p < 4; ++p) {
+      probe[p] = current.offset;
       if (dim < 3) {
-        s.translation[dim] += k * params.translation_step;
+        probe[p].translation[dim] += kProbes[p] * params.translation_step;
       } else {
         // Snapped to a nanoradian lattice: different descent paths to the same yaw then meet exactly, so they share
         // the evaluator's per-yaw view.
-        s.yaw = std::nearbyint((s.yaw + k * params.rotation_step) * 1e9) * 1e-9;
+        probe[p].yaw = std::nearbyint((probe[p].yaw + kProbes[p] * params.rotation_step) * 1e9) * 1e-9;
       }
-      const GraspResult& probe = memo.get(ev, s);
-      if (probe.cost < best.cost - params.min_improvement) best = probe;
+    }
+    // The probes not seen before, scored together (translation probes share a yaw and one gather).
+    fresh.clear();
+    for (const PoseOffset& s : probe) {
+      if (!memo.find(s)) fresh.push_back(s);
+    }
+    ev.evaluateSameYaw(fresh, features);
+    for (size_t k = 0; k < fresh.size(); ++k) {
+      GraspResult r;
+      r.offset = fresh[k];
+      r.features = features[k];
+      r.cost = ev.cost(r.features);
+      memo.put(fresh[k], r);
+    }
+    GraspResult best = current;
+    for (const PoseOffset& s : probe) {
+      const GraspResult& r = *memo.find(s, false);
+      if (r.cost < best.cost - params.min_improvement) best = r;
     }
     if (best.cost < current.cost - params.min_improvement) {
       current = best;

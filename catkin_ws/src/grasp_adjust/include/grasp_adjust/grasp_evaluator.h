@@ -112,6 +112,9 @@ class GraspEvaluator {
                  const EvaluationParams& params);
 
   Features evaluate(const PoseOffset& s);
+  /// Features of several poses, the same as evaluate() on each; poses sharing one yaw (the translation probes of a
+  /// descent step) are scored from one gather of the cloud, which is faster.
+  void evaluateSameYaw(const std::vector<PoseOffset>& poses, std::vector<Features>& out);
   Features evaluateBruteForce(const PoseOffset& s) const;
   double cost(const Features& f) const { return params_.weights.cost(f); }
 
@@ -142,6 +145,11 @@ class GraspEvaluator {
 
   /// R^T of @p pose (world_from_gripper) as floats, and c = R^T o.
   void rotationOf(const Eigen::Isometry3d& pose, float (&rt)[9], float (&c)[3]) const;
+  /// Gathers into gather_ the view's points under the model's boxes for every shift c in [cmin, cmax]; returns
+  /// their number.
+  size_t gatherView(const View& v, const float (&cmin)[3], const float (&cmax)[3]);
+  /// The view of @p yaw, built once the yaw has been asked for view_after times; nullptr before.
+  View* viewToUse(double yaw, size_t poses);
   /// Builds (or rebuilds the least recently used) view for @p yaw.
   View& viewFor(double yaw);
   Features evaluateDirect(const PoseOffset& s, const Eigen::Isometry3d& pose, const float (&rt)[9],

@@ -94,10 +94,15 @@ class PoseMemo {
  public:
   /// The result at @p s, evaluated on the first request.
   const GraspResult& get(GraspEvaluator& evaluator, const PoseOffset& s);
+  /// The stored result at @p s, or nullptr; a hit counts as a revisit unless @p count_revisit is false.
+  const GraspResult* find(const PoseOffset& s, bool count_revisit = true);
+  /// Stores the result at @p s.
+  const GraspResult& put(const PoseOffset& s, const GraspResult& r);
   size_t hits() const { return hits_; }
 
  private:
   using Key = std::array<long long, 4>;
+  static Key keyOf(const PoseOffset& s);
   struct KeyHash {
     size_t operator()(const Key& k) const;
   };
