@@ -46,6 +46,9 @@ struct CellGrid {
   uint32_t endOffset(int i, int j, int k) const {
     return start[(static_cast<size_t>(k) * dims[1] + j) * dims[0] + i + 1];
   }
+
+ private:
+  std::vector<uint32_t> cell_of_;  ///< scratch of build(): the cell of each input point
 };
 
 }  // namespace grasp_adjust
