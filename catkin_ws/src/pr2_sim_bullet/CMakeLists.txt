@@ -8,25 +8,27 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS nodelet pluginlib roscpp sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS nodelet pluginlib reactive_tactile roscpp sensor_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 # Debian's BulletConfig.cmake gives relative paths; its pkg-config file is complete.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED bullet)
+find_package(urdfdom REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES pr2_sim_bullet_core
-  CATKIN_DEPENDS nodelet roscpp sensor_msgs
+  CATKIN_DEPENDS nodelet reactive_tactile roscpp sensor_msgs
   DEPENDS EIGEN3 YAML_CPP)  # Bullet stays private: world.h hides it behind a pimpl
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 
 # ROS-free core.
-add_library(pr2_sim_bullet_core src/camera_model.cpp src/scene.cpp src/scene_generator.cpp src/world.cpp)
-target_link_libraries(pr2_sim_bullet_core ${BULLET_LIBRARIES} yaml-cpp)
+add_library(pr2_sim_bullet_core src/camera_model.cpp src/scene.cpp src/scene_generator.cpp src/world.cpp
+  src/hand.cpp src/urdf_loader.cpp src/pressure_model.cpp)
+target_link_libraries(pr2_sim_bullet_core ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} ${catkin_LIBRARIES} yaml-cpp)
 
 # ROS layer.
 add_library(pr2_sim_bullet_nodelets src/nodelets/camera_info_publisher.cpp
@@ -38,7 +40,7 @@ install(TARGETS pr2_sim_bullet_core pr2_sim_bullet_nodelets
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch scenes urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -47,9 +49,18 @@ if(CATKIN_ENABLE_TESTING)
   find_package(OpenCV REQUIRED COMPONENTS core calib3d)
   roslaunch_add_file_check(launch)
   catkin_add_gtest(${PROJECT_NAME}_test_core test/test_camera_model.cpp test/test_scene.cpp
-    test/test_scene_generator.cpp)
-  target_compile_definitions(${PROJECT_NAME}_test_core PRIVATE SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+    test/test_scene_generator.cpp test/test_gripper.cpp)
+  target_compile_definitions(${PROJECT_NAME}_test_core PRIVATE SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+    URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
   target_include_directories(${PROJECT_NAME}_test_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_core pr2_sim_bullet_core ${OpenCV_LIBRARIES} gtest_main)
   add_rostest(test/camera_info_hz.test)
+endif()
+
+# Benchmarks (Google Benchmark); built with the workspace, run by scripts/bench.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(${PROJECT_NAME}_bench bench/bench_physics.cpp)
+  target_compile_definitions(${PROJECT_NAME}_bench PRIVATE URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
+  target_link_libraries(${PROJECT_NAME}_bench pr2_sim_bullet_core benchmark::benchmark)
 endif()

@@ -13,11 +13,13 @@
 
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
+  <depend>reactive_tactile</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>eigen</depend>
   <depend>bullet</depend>
   <depend>yaml-cpp</depend>
+  <depend>urdfdom</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

@@ -1,6 +1,7 @@
 #include "pr2_sim_bullet/world.h"
 
-#include <btBulletDynamicsCommon.h>
+#include "bullet_util.h"
+#include "hand.h"
 
 #include <cmath>
 #include <map>
@@ -8,26 +9,61 @@
 
 namespace pr2_sim_bullet {
 
-namespace {
-btTransform toBullet(const Eigen::Isometry3d& t) {
-  const Eigen::Quaterniond q(t.linear());
-  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()),
-                     btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+btVector3 inertiaOf(ShapeType shape, const Eigen::Vector3d& size, double mass) {
+  const double x = size.x(), y = size.y(), z = size.z();
+  switch (shape) {
+    case ShapeType::kBox:
+      return btVector3(mass * (y * y + z * z) / 12, mass * (x * x + z * z) / 12, mass * (x * x + y * y) / 12);
+    case ShapeType::kCylinder: {
+      const double r2 = 0.25 * x * x, side = mass * (3 * r2 + z * z) / 12;
+      return btVector3(side, side, 0.5 * mass * r2);
+    }
+    case ShapeType::kSphere:
+      return btVector3(1, 1, 1) * (0.1 * mass * x * x);  // 2/5 m r^2
+  }
+  throw std::logic_error("unknown shape");
 }
 
-Eigen::Isometry3d fromBullet(const btTransform& t) {
-  const btQuaternion q = t.getRotation();
-  const btVector3 p = t.getOrigin();
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
-  out.translation() = Eigen::Vector3d(p.x(), p.y(), p.z());
-  return out;
+std::unique_ptr<btCollisionShape> makeShape(ShapeType shape, const Eigen::Vector3d& size) {
+  switch (shape) {
+    case ShapeType::kBox:
+      return std::make_unique<btBoxShape>(btVector3(0.5 * size.x(), 0.5 * size.y(), 0.5 * size.z()));
+    case ShapeType::kCylinder: {
+      // A 32-sided prism with polyhedral features rather than btCylinderShape: GJK on Bullet's implicit cylinder
+      // gives a flat pad one contact point with a tilted normal, and a squeezed can squirts out of the grasp. The
+      // hull's faces get proper face contacts (clipping). Its points lie inside by the margin, which Bullet adds back.
+      auto hull = std::make_unique<btConvexHullShape>();
+      const double margin = 0.001;  // m (Bullet's default of 4 cm is for metre-sized bodies)
+      hull->setMargin(margin);
+      const double r = 0.5 * size.x() / std::cos(M_PI / kCylinderSides) - margin, h = 0.5 * size.z() - margin;
+      for (int k = 0; k < kCylinderSides; ++k) {
+        const double a = 2.0 * M_PI * k / kCylinderSides;
+        for (double z : {-h, h}) hull->addPoint(btVector3(r * std::cos(a), r * std::sin(a), z), false);
+      }
+      hull->recalcLocalAabb();
+      hull->initializePolyhedralFeatures();
+      return hull;
+    }
+    case ShapeType::kSphere:
+      return std::make_unique<btSphereShape>(0.5 * size.x());
+  }
+  throw std::logic_error("unknown shape");
+}
+
+namespace {
+/// Convex pairs get several contact points per manifold update (perturbed GJK) instead of one: a can squeezed
+/// between two flat pads otherwise sees one point with a tilted normal and squirts out of the grasp.
+btDefaultCollisionConfiguration multipointConfig() {
+  btDefaultCollisionConfiguration config;
+  config.setConvexConvexMultipointIterations(3, 3);
+  config.setPlaneConvexMultipointIterations(3, 3);
+  return config;
 }
 }  // namespace
 
 /// One Bullet world with everything it owns; destroyed bodies first, then the world, then its parts.
 struct World::Impl {
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config = multipointConfig();
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
@@ -39,15 +75,15 @@ struct World::Impl {
   std::map<std::string, btRigidBody*> objects;
   SceneDescription scene;
   double time = 0;
+  std::unique_ptr<Hand> hand;  // declared last: removed from the world before the bodies and the world go
 
   ~Impl() {
+    hand.reset();
     for (auto& b : bodies) world.removeRigidBody(b.get());
   }
 
   btRigidBody* add(std::unique_ptr<btCollisionShape> shape, double mass, double friction, const Eigen::Isometry3d& pose,
-                   const std::string& name) {
-    btVector3 inertia(0, 0, 0);
-    if (mass > 0) shape->calculateLocalInertia(mass, inertia);
+                   const std::string& name, const btVector3& inertia = btVector3(0, 0, 0)) {
     motion_states.push_back(std::make_unique<btDefaultMotionState>(toBullet(pose)));
     btRigidBody::btRigidBodyConstructionInfo info(mass, motion_states.back().get(), shape.get(), inertia);
     info.m_friction = friction;
@@ -65,7 +101,9 @@ struct World::Impl {
   }
 };
 
-World::World(const WorldParams& params) : params_(params) { load(SceneDescription()); }
+World::World(const WorldParams& params, const HandParams& hand) : params_(params), hand_params_(hand) {
+  load(SceneDescription());
+}
 
 World::~World() = default;
 
@@ -80,19 +118,12 @@ void World::load(const SceneDescription& scene) {
   next->add(std::make_unique<btBoxShape>(btVector3(0.5 * t.size.x(), 0.5 * t.size.y(), 0.5 * params_.table_thickness)),
             0.0, t.friction, table_pose, "table");
   for (const ObjectDescription& o : scene.objects) {
-    std::unique_ptr<btCollisionShape> shape;
-    switch (o.shape) {
-      case ShapeType::kBox:
-        shape = std::make_unique<btBoxShape>(btVector3(0.5 * o.size.x(), 0.5 * o.size.y(), 0.5 * o.size.z()));
-        break;
-      case ShapeType::kCylinder:
-        shape = std::make_unique<btCylinderShapeZ>(btVector3(0.5 * o.size.x(), 0.5 * o.size.x(), 0.5 * o.size.z()));
-        break;
-      case ShapeType::kSphere:
-        shape = std::make_unique<btSphereShape>(0.5 * o.size.x());
-        break;
-    }
-    next->objects[o.name] = next->add(std::move(shape), o.mass, o.friction, o.pose, o.name);
+    next->objects[o.name] =
+        next->add(makeShape(o.shape, o.size), o.mass, o.friction, o.pose, o.name, inertiaOf(o.shape, o.size, o.mass));
+  }
+  if (gripper_) {
+    next->hand = std::make_unique<Hand>(next->world, next->body_names, *gripper_, hand_params_, gripper_home_,
+                                        params_.time_step);
   }
   // Objects that overlap at start would be thrown apart: reject the scene, naming the deepest pair.
   next->world.performDiscreteCollisionDetection();
@@ -122,7 +153,9 @@ void World::load(const SceneDescription& scene) {
 void World::step(int steps) {
   for (int i = 0; i < steps; ++i) {
     // maxSubSteps = 0: exactly one step of time_step, no interpolation, so runs are reproducible.
+    if (impl_->hand) impl_->hand->preStep();
     impl_->world.stepSimulation(params_.time_step, 0);
+    if (impl_->hand) impl_->hand->postStep();
     impl_->time += params_.time_step;
   }
 }
@@ -146,5 +179,43 @@ Eigen::Vector3d World::objectLinearVelocity(const std::string& name) const {
   const btVector3 v = impl_->objects.at(name)->getLinearVelocity();
   return {v.x(), v.y(), v.z()};
 }
+
+void World::setGripper(const GripperDescription& gripper, const Eigen::Isometry3d& home) {
+  gripper_ = std::make_shared<const GripperDescription>(gripper);
+  gripper_home_ = home;
+  try {
+    load(impl_->scene);
+  } catch (...) {
+    gripper_.reset();
+    throw;
+  }
+}
+
+bool World::hasGripper() const { return impl_->hand != nullptr; }
+
+namespace {
+Hand& handOf(const std::unique_ptr<Hand>& hand) {
+  if (!hand) throw std::logic_error("the world has no gripper: call setGripper() first");
+  return *hand;
+}
+}  // namespace
+
+const GripperDescription& World::gripper() const {
+  handOf(impl_->hand);
+  return *gripper_;
+}
+void World::startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact) {
+  handOf(impl_->hand).startMove(target, speed, stop_on_contact);
+}
+void World::stopMove() { handOf(impl_->hand).stopMove(); }
+const MoveStatus& World::moveStatus() const { return handOf(impl_->hand).moveStatus(); }
+void World::commandFingers(double gap, double max_effort) { handOf(impl_->hand).commandFingers(gap, max_effort); }
+FingerStatus World::fingerStatus() const { return handOf(impl_->hand).fingerStatus(); }
+void World::teleportHand(const Eigen::Isometry3d& pose, double gap) { handOf(impl_->hand).teleport(pose, gap); }
+Eigen::Isometry3d World::palmPose() const { return handOf(impl_->hand).palmPose(); }
+Eigen::Isometry3d World::fingertipPose(int finger) const { return handOf(impl_->hand).fingertipPose(finger); }
+double World::fingerPosition(int finger) const { return handOf(impl_->hand).fingerPosition(finger); }
+std::vector<FingertipContact> World::fingertipContacts() const { return handOf(impl_->hand).fingertipContacts(); }
+double World::handContactForce() const { return handOf(impl_->hand).contactForce(); }
 
 }  // namespace pr2_sim_bullet

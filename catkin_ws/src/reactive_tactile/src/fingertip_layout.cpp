@@ -61,6 +61,22 @@ FingertipLayout::FingertipLayout(Finger finger) : finger_(finger) {
   }
 }
 
+int FingertipLayout::cellAt(const Eigen::Vector3f& point, const Eigen::Vector3f& normal, float max_distance) const {
+  const Eigen::Vector3f n = normal.normalized();
+  if (!n.allFinite() || !point.allFinite()) return -1;
+  int best = -1;
+  float best_d2 = max_distance * max_distance;
+  for (const Cell& c : cells_) {
+    if (c.normal.dot(n) < 0.7071f) continue;
+    const float d2 = (c.centre - point).squaredNorm();
+    if (d2 <= best_d2) {
+      best_d2 = d2;
+      best = c.index;
+    }
+  }
+  return best;
+}
+
 const FingertipLayout& FingertipLayout::get(Finger finger) {
   static const FingertipLayout left(Finger::kLeft), right(Finger::kRight);
   return finger == Finger::kLeft ? left : right;

@@ -61,3 +61,20 @@ TEST(FingertipLayout, CountsPerNewton) {
   EXPECT_DOUBLE_EQ(l.toNewtons(12, 1600), 1.0);
   EXPECT_DOUBLE_EQ(l.toCounts(12, 0.5), 800.0);
 }
+
+TEST(FingertipLayout, CellAtFindsTheTouchedCell) {
+  for (Finger finger : {Finger::kLeft, Finger::kRight}) {
+    const FingertipLayout& layout = FingertipLayout::get(finger);
+    // Every cell's own centre and normal find the cell itself.
+    for (const Cell& c : layout.cells()) EXPECT_EQ(layout.cellAt(c.centre, c.normal), c.index);
+    const float mirror = finger == Finger::kLeft ? 1.f : -1.f;
+    // A touch on the pad face near the tip, off-centre towards +z (left), lands in row 0, column 0.
+    EXPECT_EQ(layout.cellAt({0.027f, -0.015f * mirror, 0.006f * mirror}, {0, -mirror, 0}),
+              FingertipLayout::padCell(0, 0));
+    // The same point with a normal facing backwards is not a pad touch; far from every cell is none.
+    EXPECT_NE(layout.cellAt({0.027f, -0.015f * mirror, 0.006f * mirror}, {0, mirror, 0}),
+              FingertipLayout::padCell(0, 0));
+    EXPECT_EQ(layout.cellAt({-0.05f, 0, 0}, {0, -mirror, 0}), -1);
+    EXPECT_EQ(layout.cellAt({0.01f, 0, 0}, {0, 0, 0}), -1);
+  }
+}

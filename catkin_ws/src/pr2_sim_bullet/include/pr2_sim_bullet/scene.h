@@ -28,7 +28,9 @@ struct ObjectDescription {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: x y z extents; cylinder: diameter, diameter, height
                                                    ///< (axis z); sphere: diameter (all three), m
   double mass = 0.1;                               ///< kg, > 0
-  double friction = 0.6;                           ///< Coulomb coefficient against other bodies
+  /// Friction factor. Bullet multiplies the two bodies' factors; the table's 1.0 makes this the coefficient
+  /// against the table, and the fingertip pads' 1.0 the coefficient against the pads.
+  double friction = 0.6;
   Eigen::Vector3d colour = Eigen::Vector3d(0.7, 0.7, 0.7);  ///< RGB in [0, 1]
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();   ///< world_from_object (object centred at its origin)
 };
@@ -38,7 +40,7 @@ struct TableDescription {
   double height = 0.75;                              ///< m, top face in the world frame
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< m
   Eigen::Vector2d size = Eigen::Vector2d(1.2, 0.8);  ///< m, x and y extents
-  double friction = 0.6;
+  double friction = 1.0;                             ///< friction factor (see ObjectDescription::friction)
 };
 
 struct SceneDescription {

@@ -48,6 +48,12 @@ class FingertipLayout {
   static int padCell(int row, int column) { return 7 + row * kPadColumns + column; }
   /// Raw counts above baseline to newtons for cell @p index (600/N back and tip, 400/N sides, 1600/N pad).
   double toNewtons(int index, double counts) const { return counts / cells_.at(index).counts_per_newton; }
+  /**
+   * @brief The cell that senses a touch at @p point (fingertip frame, m) on a surface with outward normal
+   * @p normal: among the cells facing within 45 deg of the normal, the one whose centre is nearest. -1 when no
+   * cell faces that way or the nearest is more than @p max_distance away (a touch off the sensing surfaces).
+   */
+  int cellAt(const Eigen::Vector3f& point, const Eigen::Vector3f& normal, float max_distance = 0.01f) const;
   /// Newtons to counts (for the simulator's pads).
   double toCounts(int index, double newtons) const { return newtons * cells_.at(index).counts_per_newton; }
 
