@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 namespace pr2_sim_bullet {
 
@@ -164,6 +165,12 @@ double Hand::fingerSpeed(int finger) const {
 }
 
 void Hand::startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact) {
+  const Eigen::Matrix3d r = target.linear();
+  if (!target.matrix().allFinite() || !((r * r.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6) ||
+      !(r.determinant() > 0)) {
+    throw std::invalid_argument("move target must be a finite pose with a proper rotation (normalise the quaternion)");
+  }
+  if (!(speed > 0) || !std::isfinite(speed)) throw std::invalid_argument("move speed must be positive and finite");
   start_ = commanded();
   goal_ = target;
   const double distance = (goal_.translation() - start_.translation()).norm();
@@ -194,6 +201,9 @@ Eigen::Isometry3d Hand::commanded() const {
 }
 
 void Hand::commandFingers(double gap, double max_effort) {
+  if (!std::isfinite(gap) || !std::isfinite(max_effort) || max_effort < 0) {
+    throw std::invalid_argument("gripper command needs a finite gap and a finite, non-negative effort");
+  }
   finger_target_ = std::clamp(gap, 0.0, gripper_.maxOpening());
   finger_effort_ = std::max(0.0, max_effort);
   stall_time_ = 0;

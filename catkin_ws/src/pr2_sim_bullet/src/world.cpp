@@ -4,6 +4,7 @@
 #include "hand.h"
 
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <stdexcept>
 
@@ -101,7 +102,39 @@ struct World::Impl {
   }
 };
 
+namespace {
+void requirePositive(double v, const char* name) {
+  if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument(std::string(name) + " must be positive and finite");
+}
+}  // namespace
+
 World::World(const WorldParams& params, const HandParams& hand) : params_(params), hand_params_(hand) {
+  requirePositive(params.time_step, "WorldParams::time_step");
+  requirePositive(params.solver_iterations, "WorldParams::solver_iterations");
+  requirePositive(params.table_thickness, "WorldParams::table_thickness");
+  for (const auto& [v, name] :
+       std::initializer_list<std::pair<double, const char*>>{{hand.arm_mass, "arm_mass"},
+                                                             {hand.arm_inertia, "arm_inertia"},
+                                                             {hand.stiffness, "stiffness"},
+                                                             {hand.rot_stiffness, "rot_stiffness"},
+                                                             {hand.max_force, "max_force"},
+                                                             {hand.max_torque, "max_torque"},
+                                                             {hand.angular_speed, "angular_speed"},
+                                                             {hand.stop_force, "stop_force"},
+                                                             {hand.reach_position, "reach_position"},
+                                                             {hand.reach_angle, "reach_angle"},
+                                                             {hand.blocked_error, "blocked_error"},
+                                                             {hand.blocked_time, "blocked_time"},
+                                                             {hand.finger_gain, "finger_gain"},
+                                                             {hand.coupling_gain, "coupling_gain"},
+                                                             {hand.coupling_force, "coupling_force"},
+                                                             {hand.finger_inertia, "finger_inertia"},
+                                                             {hand.pad_stiffness, "pad_stiffness"},
+                                                             {hand.stall_speed, "stall_speed"},
+                                                             {hand.stall_time, "stall_time"},
+                                                             {hand.finger_tolerance, "finger_tolerance"}}) {
+    requirePositive(v, (std::string("HandParams::") + name).c_str());
+  }
   load(SceneDescription());
 }
 

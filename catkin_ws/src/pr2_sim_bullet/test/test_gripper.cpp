@@ -257,3 +257,29 @@ TEST(PressurePads, DeterministicBaselineDriftAndSaturation) {
   EXPECT_EQ(r[1][reactive_tactile::FingertipLayout::padCell(2, 1)], 32767);
   EXPECT_NE(a.read({}, 10.0), b.read({}, 0.05)) << "baselines drift";
 }
+
+TEST(Hand, BadCommandsAndParametersAreRejectedAndTheHandKeepsItsState) {
+  auto world = gripperWorld(nullptr, palmAt(0.3, 0.0, 1.0));
+  World& w = *world;
+  Eigen::Isometry3d skewed = palmAt(0.4, 0.0, 1.0);
+  skewed.linear() *= 1.1;  // an unnormalised quaternion turned into a matrix
+  EXPECT_THROW(w.startMove(skewed, 0.1, true), std::invalid_argument);
+  EXPECT_THROW(w.startMove(palmAt(NAN, 0.0, 1.0), 0.1, true), std::invalid_argument);
+  EXPECT_THROW(w.startMove(palmAt(0.4, 0.0, 1.0), 0.0, true), std::invalid_argument);
+  EXPECT_THROW(w.commandFingers(NAN, 50), std::invalid_argument);
+  EXPECT_THROW(w.commandFingers(0.02, -1), std::invalid_argument);
+  EXPECT_EQ(w.moveStatus().state, MoveStatus::State::kIdle);
+  runFor(w, 0.5);
+  EXPECT_LT((w.palmPose().translation() - Eigen::Vector3d(0.3, 0.0, 1.0)).norm(), 1e-3);
+  EXPECT_NEAR(w.fingerStatus().gap, 0.09, 1e-3);
+  HandParams bad;
+  bad.max_force = -1;
+  try {
+    World broken(WorldParams(), bad);
+    ADD_FAILURE() << "a negative force limit was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("HandParams::max_force"), std::string::npos);
+  }
+  World plain;
+  EXPECT_THROW(plain.palmPose(), std::logic_error) << "no gripper set";
+}

@@ -88,6 +88,7 @@ struct FingertipContact {
  */
 class World {
  public:
+  /// Throws std::invalid_argument naming the first parameter that is not positive and finite.
   explicit World(const WorldParams& params = WorldParams(), const HandParams& hand = HandParams());
   ~World();
   World(const World&) = delete;
@@ -117,7 +118,8 @@ class World {
   const GripperDescription& gripper() const;
   /// Starts a straight-line move of the palm to @p target at @p speed (m/s; the orientation turns at
   /// HandParams::angular_speed). With @p stop_on_contact the hand stops where the contact force first exceeds
-  /// HandParams::stop_force. Replaces a move in progress.
+  /// HandParams::stop_force. Replaces a move in progress. Throws std::invalid_argument for a non-finite pose, a
+  /// rotation that is not orthonormal, or a speed that is not positive.
   void startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact);
   /// Holds the palm where it is now (ends a move as kIdle).
   void stopMove();
