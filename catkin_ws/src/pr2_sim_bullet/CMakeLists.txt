@@ -15,20 +15,25 @@ find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED bullet)
 find_package(urdfdom REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+# Headless OpenGL: OSMesa on Mesa's llvmpipe (no GPU, no display).
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES pr2_sim_bullet_core
   CATKIN_DEPENDS nodelet reactive_tactile roscpp sensor_msgs
-  DEPENDS EIGEN3 YAML_CPP)  # Bullet stays private: world.h hides it behind a pimpl
+  DEPENDS EIGEN3 YAML_CPP OpenCV)  # Bullet stays private: world.h hides it behind a pimpl
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS}
+  ${OpenCV_INCLUDE_DIRS})
 
 # ROS-free core.
 add_library(pr2_sim_bullet_core src/camera_model.cpp src/scene.cpp src/scene_generator.cpp src/world.cpp
-  src/hand.cpp src/urdf_loader.cpp src/pressure_model.cpp)
-target_link_libraries(pr2_sim_bullet_core ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} ${catkin_LIBRARIES} yaml-cpp)
+  src/hand.cpp src/urdf_loader.cpp src/pressure_model.cpp src/renderer.cpp)
+target_link_libraries(pr2_sim_bullet_core ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} ${OpenCV_LIBRARIES} ${OSMESA_LIBRARY}
+  ${catkin_LIBRARIES} yaml-cpp)
 
 # ROS layer.
 add_library(pr2_sim_bullet_nodelets src/nodelets/camera_info_publisher.cpp
@@ -46,10 +51,10 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
-  find_package(OpenCV REQUIRED COMPONENTS core calib3d)
+  find_package(OpenCV REQUIRED COMPONENTS core calib3d imgproc)
   roslaunch_add_file_check(launch)
   catkin_add_gtest(${PROJECT_NAME}_test_core test/test_camera_model.cpp test/test_scene.cpp
-    test/test_scene_generator.cpp test/test_gripper.cpp)
+    test/test_scene_generator.cpp test/test_gripper.cpp test/test_renderer.cpp)
   target_compile_definitions(${PROJECT_NAME}_test_core PRIVATE SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
     URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
   target_include_directories(${PROJECT_NAME}_test_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -20,11 +20,12 @@
   <depend>bullet</depend>
   <depend>yaml-cpp</depend>
   <depend>urdfdom</depend>
+  <depend>libopencv-dev</depend>
+  <depend>libosmesa6-dev</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>roslaunch</test_depend>
-  <test_depend>libopencv-dev</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

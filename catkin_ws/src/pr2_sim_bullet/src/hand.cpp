@@ -142,6 +142,22 @@ void Hand::teleport(const Eigen::Isometry3d& pose, double gap) {
   move_ = MoveStatus();
 }
 
+void Hand::appendVisuals(std::vector<VisualPart>& out) const {
+  const LinkDescription* links[3] = {&gripper_.palm, &gripper_.fingers[0].link, &gripper_.fingers[1].link};
+  const Eigen::Isometry3d poses[3] = {palmPose(), fingertipPose(0), fingertipPose(1)};
+  for (int l = 0; l < 3; ++l) {
+    for (const ShapePart& part : links[l]->visual) {
+      VisualPart v;
+      v.shape = part.shape;
+      v.size = part.size;
+      v.pose = poses[l] * part.origin;
+      v.colour = links[l]->colour;
+      v.texture_seed = 0;  // the hand's own surfaces are plain
+      out.push_back(v);
+    }
+  }
+}
+
 Eigen::Isometry3d Hand::palmPose() const { return fromBullet(palm_.body->getWorldTransform()); }
 
 Eigen::Isometry3d Hand::fingertipPose(int finger) const {

@@ -44,6 +44,8 @@ class Hand {
   double fingerPosition(int finger) const;
   const std::vector<FingertipContact>& fingertipContacts() const { return tip_contacts_; }
   double contactForce() const { return contact_force_; }
+  /// Appends the visual parts of the palm and the fingertips at their current poses.
+  void appendVisuals(std::vector<VisualPart>& out) const;
 
  private:
   struct Body {

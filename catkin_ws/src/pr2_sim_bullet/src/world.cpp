@@ -3,6 +3,8 @@
 #include "bullet_util.h"
 #include "hand.h"
 
+#include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
+
 #include <cmath>
 #include <initializer_list>
 #include <map>
@@ -32,11 +34,13 @@ std::unique_ptr<btCollisionShape> makeShape(ShapeType shape, const Eigen::Vector
     case ShapeType::kCylinder: {
       // A 32-sided prism with polyhedral features rather than btCylinderShape: GJK on Bullet's implicit cylinder
       // gives a flat pad one contact point with a tilted normal, and a squeezed can squirts out of the grasp. The
-      // hull's faces get proper face contacts (clipping). Its points lie inside by the margin, which Bullet adds back.
+      // hull's faces get proper face contacts (clipping). Its points lie inside by the margin, which Bullet adds
+      // back, so the faces are at the cylinder's radius. (A zero margin loses the grasp: GJK needs it.)
       auto hull = std::make_unique<btConvexHullShape>();
       const double margin = 0.001;  // m (Bullet's default of 4 cm is for metre-sized bodies)
       hull->setMargin(margin);
-      const double r = 0.5 * size.x() / std::cos(M_PI / kCylinderSides) - margin, h = 0.5 * size.z() - margin;
+      const double c = std::cos(M_PI / kCylinderSides);
+      const double r = (0.5 * size.x() - margin) / c, h = 0.5 * size.z() - margin;
       for (int k = 0; k < kCylinderSides; ++k) {
         const double a = 2.0 * M_PI * k / kCylinderSides;
         for (double z : {-h, h}) hull->addPoint(btVector3(r * std::cos(a), r * std::sin(a), z), false);
@@ -62,6 +66,115 @@ btDefaultCollisionConfiguration multipointConfig() {
 }
 }  // namespace
 
+namespace {
+
+/// Triangles of a collision shape's surface in its own frame, appended to @p mesh through @p at.
+void appendSurface(const btCollisionShape* shape, const btTransform& at, btTriangleMesh& mesh) {
+  auto tri = [&](const btVector3& a, const btVector3& b, const btVector3& c) {
+    mesh.addTriangle(at * a, at * b, at * c);
+  };
+  if (shape->getShapeType() == COMPOUND_SHAPE_PROXYTYPE) {
+    const auto* compound = static_cast<const btCompoundShape*>(shape);
+    for (int i = 0; i < compound->getNumChildShapes(); ++i) {
+      appendSurface(compound->getChildShape(i), at * compound->getChildTransform(i), mesh);
+    }
+  } else if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE) {
+    const btVector3 e = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
+    auto corner = [&](int i) {
+      return btVector3(i & 1 ? e.x() : -e.x(), i & 2 ? e.y() : -e.y(), i & 4 ? e.z() : -e.z());
+    };
+    const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+    for (const auto& f : faces) {
+      tri(corner(f[0]), corner(f[1]), corner(f[2]));
+      tri(corner(f[0]), corner(f[2]), corner(f[3]));
+    }
+  } else if (shape->getShapeType() == CONVEX_HULL_SHAPE_PROXYTYPE) {
+    // The collision surface is the hull grown by the margin: offset every face plane by it and rebuild each vertex
+    // from the planes that meet there (least squares; exact where three or more meet). Edges come out sharp where
+    // Bullet rounds them by the margin (1 mm), which differs by under 0.5 mm and only on the edges.
+    const auto* hull = static_cast<const btConvexHullShape*>(shape);
+    const btConvexPolyhedron* poly = hull->getConvexPolyhedron();
+    if (!poly) return;
+    const double m = hull->getMargin();
+    std::vector<btVector3> grown(poly->m_vertices.size());
+    for (int v = 0; v < poly->m_vertices.size(); ++v) {
+      Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+      for (int f = 0; f < poly->m_faces.size(); ++f) {
+        const btFace& face = poly->m_faces[f];
+        if (face.m_indices.findLinearSearch(v) == face.m_indices.size()) continue;
+        const Eigen::Vector3d n(face.m_plane[0], face.m_plane[1], face.m_plane[2]);
+        ata += n * n.transpose();
+        atb += n * (-face.m_plane[3] + m);
+      }
+      grown[v] = toBullet(Eigen::Vector3d(ata.ldlt().solve(atb)));
+    }
+    for (int f = 0; f < poly->m_faces.size(); ++f) {
+      const auto& idx = poly->m_faces[f].m_indices;
+      for (int k = 1; k + 1 < idx.size(); ++k) tri(grown[idx[0]], grown[idx[k]], grown[idx[k + 1]]);
+    }
+  } else if (shape->getShapeType() == SPHERE_SHAPE_PROXYTYPE) {
+    // 96 x 48 facets: within 0.03 % of the radius (the renderer draws the same tessellation density).
+    const double r = static_cast<const btSphereShape*>(shape)->getRadius();
+    const int slices = 96, stacks = 48;
+    auto p = [&](int i, int j) {
+      const double phi = M_PI * i / stacks, theta = 2 * M_PI * j / slices;
+      return btVector3(r * std::sin(phi) * std::cos(theta), r * std::sin(phi) * std::sin(theta), r * std::cos(phi));
+    };
+    for (int i = 0; i < stacks; ++i) {
+      for (int j = 0; j < slices; ++j) {
+        tri(p(i, j), p(i + 1, j), p(i, j + 1));
+        tri(p(i, j + 1), p(i + 1, j), p(i + 1, j + 1));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+/// Exact ray tests for rayCast(). Bullet's convex ray casts are tuned for metre-sized bodies: the subsimplex cast
+/// stops up to a centimetre short here and the GJK cast misses parts of hulls. Its triangle-mesh ray test is exact,
+/// so rays are tested against triangle meshes of the bodies' collision surfaces, built once per body.
+struct RayWorld {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &config};
+  struct Entry {
+    const btCollisionObject* source;
+    std::unique_ptr<btTriangleMesh> mesh;
+    std::unique_ptr<btBvhTriangleMeshShape> shape;
+    std::unique_ptr<btCollisionObject> object;
+  };
+  std::vector<Entry> entries;
+
+  ~RayWorld() {
+    for (auto& e : entries) world.removeCollisionObject(e.object.get());
+  }
+
+  explicit RayWorld(const btCollisionWorld& source) {
+    const btCollisionObjectArray& objects = source.getCollisionObjectArray();
+    for (int i = 0; i < objects.size(); ++i) {
+      Entry e;
+      e.source = objects[i];
+      e.mesh = std::make_unique<btTriangleMesh>();
+      appendSurface(objects[i]->getCollisionShape(), btTransform::getIdentity(), *e.mesh);
+      if (e.mesh->getNumTriangles() == 0) continue;
+      e.shape = std::make_unique<btBvhTriangleMeshShape>(e.mesh.get(), true);
+      e.object = std::make_unique<btCollisionObject>();
+      e.object->setCollisionShape(e.shape.get());
+      e.object->setWorldTransform(objects[i]->getWorldTransform());
+      world.addCollisionObject(e.object.get());
+      entries.push_back(std::move(e));
+    }
+  }
+
+  void update() {
+    for (auto& e : entries) e.object->setWorldTransform(e.source->getWorldTransform());
+    world.updateAabbs();
+  }
+};
+
 /// One Bullet world with everything it owns; destroyed bodies first, then the world, then its parts.
 struct World::Impl {
   btDefaultCollisionConfiguration config = multipointConfig();
@@ -76,9 +189,11 @@ struct World::Impl {
   std::map<std::string, btRigidBody*> objects;
   SceneDescription scene;
   double time = 0;
-  std::unique_ptr<Hand> hand;  // declared last: removed from the world before the bodies and the world go
+  std::unique_ptr<Hand> hand;              // removed from the world before the bodies and the world go
+  mutable std::unique_ptr<RayWorld> rays;  // built on the first rayCast()
 
   ~Impl() {
+    rays.reset();
     hand.reset();
     for (auto& b : bodies) world.removeRigidBody(b.get());
   }
@@ -196,6 +311,41 @@ void World::step(int steps) {
 double World::time() const { return impl_->time; }
 
 const SceneDescription& World::scene() const { return impl_->scene; }
+
+std::vector<VisualPart> World::visuals() const {
+  std::vector<VisualPart> out;
+  const TableDescription& t = impl_->scene.table;
+  VisualPart table;
+  table.shape = ShapeType::kBox;
+  table.size = Eigen::Vector3d(t.size.x(), t.size.y(), params_.table_thickness);
+  table.pose = Eigen::Translation3d(t.centre.x(), t.centre.y(), t.height - 0.5 * params_.table_thickness) *
+               Eigen::Isometry3d::Identity();
+  table.colour = Eigen::Vector3d(0.62, 0.50, 0.36);  // light wood
+  table.texture_seed = 9001;
+  out.push_back(table);
+  uint32_t seed = 1;
+  for (const ObjectDescription& o : impl_->scene.objects) {
+    VisualPart v;
+    v.shape = o.shape;
+    v.size = o.size;
+    v.pose = objectPose(o.name);
+    v.colour = o.colour;
+    v.texture_seed = seed++;
+    out.push_back(v);
+  }
+  if (impl_->hand) impl_->hand->appendVisuals(out);
+  return out;
+}
+
+bool World::rayCast(const Eigen::Vector3d& from, const Eigen::Vector3d& to, Eigen::Vector3d& hit) const {
+  if (!impl_->rays) impl_->rays = std::make_unique<RayWorld>(impl_->world);
+  impl_->rays->update();
+  btCollisionWorld::ClosestRayResultCallback result(toBullet(from), toBullet(to));
+  impl_->rays->world.rayTest(toBullet(from), toBullet(to), result);
+  if (!result.hasHit()) return false;
+  hit = fromBullet(result.m_hitPointWorld);
+  return true;
+}
 
 std::vector<std::string> World::objectNames() const {
   std::vector<std::string> names;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,11 +18,22 @@ namespace pr2_sim_bullet {
 
 /// Physics settings; documented defaults.
 struct WorldParams {
-  double time_step = 1.0 / 240.0;        ///< s, fixed (determinism: same scene and steps give the same state)
-  int solver_iterations = 20;            ///< Bullet sequential-impulse iterations per step
-  double gravity = 9.81;                 ///< m/s^2 along -z
-  double table_thickness = 0.05;         ///< m
-  double max_start_penetration = 0.001;  ///< m; deeper overlaps at load time are an error in the scene
+  double time_step = 1.0 / 240.0;  ///< s, fixed (determinism: same scene and steps give the same state)
+  int solver_iterations = 20;      ///< Bullet sequential-impulse iterations per step
+  double gravity = 9.81;           ///< m/s^2 along -z
+  double table_thickness = 0.05;   ///< m
+  /// m; deeper overlaps at load time are an error in the scene (a settled pile rests with up to about 1.5 mm)
+  double max_start_penetration = 0.002;
+};
+
+/// One drawable primitive in the world frame.
+struct VisualPart {
+  ShapeType shape = ShapeType::kBox;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< as ObjectDescription::size
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d colour = Eigen::Vector3d(0.7, 0.7, 0.7);
+  /// Seed of the surface texture (a fixed pattern on the object, moving with it); 0 draws the plain colour.
+  uint32_t texture_seed = 1;
 };
 
 /// The hand on a compliant arm: the palm is pulled to its commanded pose by a force- and torque-limited spring,
@@ -107,6 +119,11 @@ class World {
   /// world_from_object of a named object; throws std::out_of_range for an unknown name.
   Eigen::Isometry3d objectPose(const std::string& name) const;
   Eigen::Vector3d objectLinearVelocity(const std::string& name) const;
+  /// Everything to draw: the table, the objects and the hand's links, at their current poses.
+  std::vector<VisualPart> visuals() const;
+  /// First hit of the segment @p from -> @p to with any body; false when it hits nothing. For tests that check
+  /// rendered depth (the frame path never ray-casts).
+  bool rayCast(const Eigen::Vector3d& from, const Eigen::Vector3d& to, Eigen::Vector3d& hit) const;
   const WorldParams& params() const { return params_; }
 
   /// @name The hand

@@ -1,0 +1,590 @@
+#include "pr2_sim_bullet/renderer.h"
+
+#include "bullet_util.h"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace pr2_sim_bullet {
+
+namespace {
+
+const char* kVertexShader = R"(
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+uniform mat4 model;
+uniform mat4 view;
+uniform mat4 projection;
+uniform mat3 normal_matrix;
+uniform vec3 size;
+out vec3 world_position;
+out vec3 world_normal;
+out vec3 local_metres;
+out float eye_depth;
+void main() {
+  vec4 w = model * vec4(position, 1.0);
+  vec4 e = view * w;
+  world_position = w.xyz;
+  world_normal = normal_matrix * normal;
+  local_metres = position * size;
+  eye_depth = -e.z;
+  gl_Position = projection * e;
+}
+)";
+
+// Colour: the object's colour times a fixed multi-scale value-noise texture in its own frame (one trilinear lookup
+// of a tiling 3D texture), Lambert lighting, plus (PROJECTOR) the projector's dots where the projector sees the
+// surface. DEPTH_ONLY is the projector's own pass. The variants are separate programs because llvmpipe evaluates
+// both sides of a branch on a uniform. (so stereo finds
+// texture on plain frames), Lambert lighting, plus the projector's dots where the projector sees the surface.
+// Output 1 is the linear depth along the optical axis.
+const char* kFragmentShader = R"(
+in vec3 world_position;
+in vec3 world_normal;
+in vec3 local_metres;
+in float eye_depth;
+uniform vec3 colour;
+uniform float seed;
+uniform vec3 light_direction;
+uniform float ambient;
+uniform mat4 projector_view;
+uniform mat4 projector_projection;
+uniform sampler2D projector_depth;
+uniform sampler2D projector_pattern;
+uniform float projector_brightness;
+uniform sampler3D noise;
+layout(location = 0) out vec4 frag_colour;
+layout(location = 1) out float frag_depth;
+void main() {
+  frag_depth = eye_depth;
+#ifdef DEPTH_ONLY
+  frag_colour = vec4(0.0);
+#else
+  // The noise texture holds three octaves (3, 12 and 48 mm) over a 192 mm tile; offset per object.
+  float texture_level = 1.0;
+  if (seed > 0.0) texture_level = 0.35 + 0.65 * texture(noise, local_metres / 0.192 + seed * vec3(0.371, 0.619, 0.137)).r;
+  vec3 n = normalize(world_normal);
+  float diffuse = abs(dot(n, normalize(light_direction)));
+  vec3 c = colour * texture_level * (ambient + (1.0 - ambient) * diffuse);
+#ifdef PROJECTOR
+  {
+    vec4 pe = projector_view * vec4(world_position, 1.0);
+    float z = -pe.z;
+    vec4 pc = projector_projection * pe;
+    if (z > 0.0 && pc.w > 0.0) {
+      vec2 uv = pc.xy / pc.w * 0.5 + 0.5;
+      if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
+        float seen = texture(projector_depth, uv).r;
+        if (z <= seen + 0.001 + 0.004 * z) {
+          float d = length(pe.xyz);
+          c += vec3(texture(projector_pattern, uv).r * projector_brightness * (0.09 / (d * d)) / 255.0);
+        }
+      }
+    }
+  }
+#endif
+  frag_colour = vec4(clamp(c, 0.0, 1.0), 1.0);
+#endif
+}
+)";
+
+/// Projection of a pinhole camera (x right, y down, z forward; pixel centres at integer coordinates) into OpenGL clip
+/// space with image row 0 at the top of the framebuffer.
+Eigen::Matrix4f projectionOf(int w, int h, double fx, double fy, double cx, double cy, double n, double f) {
+  Eigen::Matrix4f p = Eigen::Matrix4f::Zero();
+  p(0, 0) = static_cast<float>(2 * fx / w);
+  p(0, 2) = static_cast<float>(1 - (2 * cx + 1) / w);
+  p(1, 1) = static_cast<float>(2 * fy / h);
+  p(1, 2) = static_cast<float>((2 * cy + 1) / h - 1);
+  p(2, 2) = static_cast<float>(-(f + n) / (f - n));
+  p(2, 3) = static_cast<float>(-2 * f * n / (f - n));
+  p(3, 2) = -1;
+  return p;
+}
+
+/// OpenGL view matrix (eye looks along -z, y up) of an optical frame (z forward, y down).
+Eigen::Matrix4f viewOf(const Eigen::Isometry3d& world_from_optical) {
+  Eigen::Isometry3d optical_to_gl = Eigen::Isometry3d::Identity();
+  optical_to_gl.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  return (optical_to_gl * world_from_optical.inverse()).matrix().cast<float>();
+}
+
+struct Mesh {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLsizei count = 0;
+};
+
+/// Unit meshes (extent 1 along each axis, centred): position and normal per vertex.
+void appendQuad(std::vector<float>& v, std::vector<GLuint>& idx, const Eigen::Vector3f& c, const Eigen::Vector3f& du,
+                const Eigen::Vector3f& dv, const Eigen::Vector3f& n) {
+  const GLuint base = static_cast<GLuint>(v.size() / 6);
+  const Eigen::Vector3f corners[4] = {c - du - dv, c + du - dv, c + du + dv, c - du + dv};
+  for (const Eigen::Vector3f& p : corners) {
+    v.insert(v.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+  }
+  idx.insert(idx.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+}
+
+void boxMesh(std::vector<float>& v, std::vector<GLuint>& idx) {
+  for (int a = 0; a < 3; ++a) {
+    for (float s : {-1.f, 1.f}) {
+      Eigen::Vector3f n = Eigen::Vector3f::Zero();
+      n[a] = s;
+      Eigen::Vector3f du = Eigen::Vector3f::Zero(), dv = Eigen::Vector3f::Zero();
+      du[(a + 1) % 3] = 0.5f;
+      dv[(a + 2) % 3] = 0.5f;
+      appendQuad(v, idx, 0.5f * n, du, dv, n);
+    }
+  }
+}
+
+/// The same prism as the collision hull (kCylinderSides faces at radius 0.5), with smooth side normals.
+void cylinderMesh(std::vector<float>& v, std::vector<GLuint>& idx) {
+  const int n = kCylinderSides;
+  const float r = 0.5f / std::cos(static_cast<float>(M_PI) / n);
+  for (int k = 0; k < n; ++k) {
+    const float a0 = 2.f * static_cast<float>(M_PI) * k / n, a1 = 2.f * static_cast<float>(M_PI) * (k + 1) / n;
+    const GLuint base = static_cast<GLuint>(v.size() / 6);
+    for (float a : {a0, a1}) {
+      for (float z : {-0.5f, 0.5f})
+        v.insert(v.end(), {r * std::cos(a), r * std::sin(a), z, std::cos(a), std::sin(a), 0});
+    }
+    idx.insert(idx.end(), {base, base + 2, base + 3, base, base + 3, base + 1});
+    for (float z : {-0.5f, 0.5f}) {
+      const GLuint c = static_cast<GLuint>(v.size() / 6);
+      const float nz = z > 0 ? 1.f : -1.f;
+      v.insert(v.end(), {0, 0, z, 0, 0, nz});
+      v.insert(v.end(), {r * std::cos(a0), r * std::sin(a0), z, 0, 0, nz});
+      v.insert(v.end(), {r * std::cos(a1), r * std::sin(a1), z, 0, 0, nz});
+      idx.insert(idx.end(), {c, c + 1, c + 2});
+    }
+  }
+}
+
+void sphereMesh(std::vector<float>& v, std::vector<GLuint>& idx) {
+  // 96 x 48: the facets lie within 0.03 % of the radius of the true sphere Bullet collides with.
+  const int slices = 96, stacks = 48;
+  for (int i = 0; i <= stacks; ++i) {
+    const float phi = static_cast<float>(M_PI) * i / stacks;
+    for (int j = 0; j <= slices; ++j) {
+      const float theta = 2.f * static_cast<float>(M_PI) * j / slices;
+      const Eigen::Vector3f n(std::sin(phi) * std::cos(theta), std::sin(phi) * std::sin(theta), std::cos(phi));
+      v.insert(v.end(), {0.5f * n.x(), 0.5f * n.y(), 0.5f * n.z(), n.x(), n.y(), n.z()});
+    }
+  }
+  for (int i = 0; i < stacks; ++i) {
+    for (int j = 0; j < slices; ++j) {
+      const GLuint a = i * (slices + 1) + j, b = a + slices + 1;
+      idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+  }
+}
+
+Mesh upload(const std::vector<float>& v, const std::vector<GLuint>& idx) {
+  Mesh m;
+  glGenVertexArrays(1, &m.vao);
+  glBindVertexArray(m.vao);
+  glGenBuffers(1, &m.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &m.ebo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(GLuint)), idx.data(),
+               GL_STATIC_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(1);
+  glBindVertexArray(0);
+  m.count = static_cast<GLsizei>(idx.size());
+  return m;
+}
+
+GLuint compile(GLenum type, const std::string& defines, const char* source) {
+  const GLuint s = glCreateShader(type);
+  const std::string text = "#version 330 core\n" + defines + source;
+  const char* c = text.c_str();
+  glShaderSource(s, 1, &c, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(s, sizeof(log), nullptr, log);
+    throw std::runtime_error(std::string("renderer: shader does not compile: ") + log);
+  }
+  return s;
+}
+
+/// An off-screen target: RGBA8 colour, R32F linear depth, and a depth buffer.
+struct Target {
+  GLuint fbo = 0, colour = 0, depth_out = 0, depth_buffer = 0;
+  int width = 0, height = 0;
+};
+
+Target makeTarget(int width, int height) {
+  Target t;
+  t.width = width;
+  t.height = height;
+  glGenFramebuffers(1, &t.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+  glGenTextures(1, &t.colour);
+  glBindTexture(GL_TEXTURE_2D, t.colour);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.colour, 0);
+  glGenTextures(1, &t.depth_out);
+  glBindTexture(GL_TEXTURE_2D, t.depth_out);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, width, height, 0, GL_RED, GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.depth_out, 0);
+  glGenRenderbuffers(1, &t.depth_buffer);
+  glBindRenderbuffer(GL_RENDERBUFFER, t.depth_buffer);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth_buffer);
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, buffers);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("renderer: off-screen framebuffer is incomplete");
+  }
+  return t;
+}
+
+/// Undistortion of a camera: where each distorted pixel looks on the pinhole canvas.
+struct CameraMaps {
+  int canvas_width = 0, canvas_height = 0;
+  double canvas_cx = 0, canvas_cy = 0;
+  cv::Mat map_x, map_y;
+  Target target;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderParams params;
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> dummy;
+  enum Variant { kDepthOnly = 0, kPlain, kProjector };
+  GLuint programs[3] = {0, 0, 0};
+  GLuint program = 0;  // the one in use
+  std::map<ShapeType, Mesh> meshes;
+  std::map<std::tuple<int, int, double, double, double, double, std::array<double, 5>>, CameraMaps> cameras;
+  Target projector_target;
+  GLuint pattern = 0, noise = 0;
+  uint32_t pattern_seed = 0;
+  int pattern_dots = -1;
+  static constexpr int kPatternWidth = 512, kPatternHeight = 384;
+
+  GLint uniform(const char* name) const { return glGetUniformLocation(program, name); }
+
+  void draw(const std::vector<VisualPart>& parts, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection) {
+    glUniformMatrix4fv(uniform("view"), 1, GL_FALSE, view.data());
+    glUniformMatrix4fv(uniform("projection"), 1, GL_FALSE, projection.data());
+    for (const VisualPart& p : parts) {
+      Eigen::Affine3d model = p.pose * Eigen::Scaling(p.size);
+      const Eigen::Matrix4f m = model.matrix().cast<float>();
+      const Eigen::Matrix3f nm = model.linear().inverse().transpose().cast<float>();
+      glUniformMatrix4fv(uniform("model"), 1, GL_FALSE, m.data());
+      glUniformMatrix3fv(uniform("normal_matrix"), 1, GL_FALSE, nm.data());
+      glUniform3f(uniform("size"), static_cast<float>(p.size.x()), static_cast<float>(p.size.y()),
+                  static_cast<float>(p.size.z()));
+      glUniform3f(uniform("colour"), static_cast<float>(p.colour.x()), static_cast<float>(p.colour.y()),
+                  static_cast<float>(p.colour.z()));
+      glUniform1f(uniform("seed"), static_cast<float>(p.texture_seed % 9973));
+      const Mesh& mesh = meshes.at(p.shape);
+      glBindVertexArray(mesh.vao);
+      glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(0);
+  }
+
+  CameraMaps& mapsFor(const CameraModel& camera) {
+    const Calibration cal = camera.calibration();
+    const auto key =
+        std::make_tuple(camera.width(), camera.height(), cal.K[0], cal.K[4], cal.K[2], cal.K[5], camera.distortion());
+    auto it = cameras.find(key);
+    if (it != cameras.end()) return it->second;
+    CameraMaps m;
+    const int w = camera.width(), h = camera.height();
+    m.map_x.create(h, w, CV_32FC1);
+    m.map_y.create(h, w, CV_32FC1);
+    std::vector<Eigen::Vector2d> rays(static_cast<size_t>(w) * h);
+    double max_x = 0, max_y = 0;
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const Eigen::Vector2d n = camera.undistort(Eigen::Vector2d(u, v));
+        rays[static_cast<size_t>(v) * w + u] = n;
+        max_x = std::max(max_x, std::abs(n.x()));
+        max_y = std::max(max_y, std::abs(n.y()));
+      }
+    }
+    const double fx = cal.K[0], fy = cal.K[4];
+    m.canvas_width = 2 * static_cast<int>(std::ceil(max_x * fx)) + 5;
+    m.canvas_height = 2 * static_cast<int>(std::ceil(max_y * fy)) + 5;
+    m.canvas_cx = 0.5 * (m.canvas_width - 1);
+    m.canvas_cy = 0.5 * (m.canvas_height - 1);
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const Eigen::Vector2d& n = rays[static_cast<size_t>(v) * w + u];
+        m.map_x.at<float>(v, u) = static_cast<float>(fx * n.x() + m.canvas_cx);
+        m.map_y.at<float>(v, u) = static_cast<float>(fy * n.y() + m.canvas_cy);
+      }
+    }
+    m.target = makeTarget(m.canvas_width, m.canvas_height);
+    return cameras.emplace(key, std::move(m)).first->second;
+  }
+
+  void makePattern(const ProjectorSpec& spec) {
+    if (pattern && pattern_seed == spec.seed && pattern_dots == spec.dots) return;
+    // Round dots about 2.4 texels across: each spans a few camera pixels at any distance, as the grating's do.
+    cv::Mat img(kPatternHeight, kPatternWidth, CV_8UC1, cv::Scalar(0));
+    std::mt19937 rng(spec.seed);
+    std::uniform_real_distribution<float> ux(0, kPatternWidth), uy(0, kPatternHeight);
+    for (int i = 0; i < spec.dots; ++i) {
+      cv::circle(img, cv::Point2f(ux(rng), uy(rng)), 1, cv::Scalar(255), cv::FILLED, cv::LINE_AA);
+    }
+    if (!pattern) glGenTextures(1, &pattern);
+    glBindTexture(GL_TEXTURE_2D, pattern);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kPatternWidth, kPatternHeight, 0, GL_RED, GL_UNSIGNED_BYTE, img.data);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    pattern_seed = spec.seed;
+    pattern_dots = spec.dots;
+  }
+};
+
+Renderer::Renderer(const RenderParams& params) : impl_(std::make_unique<Impl>()) {
+  impl_->params = params;
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
+  impl_->context = OSMesaCreateContextAttribs(attribs, nullptr);
+  if (!impl_->context) throw std::runtime_error("renderer: OSMesa cannot create an OpenGL 3.3 core context");
+  impl_->dummy.resize(16 * 16 * 4);
+  if (!OSMesaMakeCurrent(impl_->context, impl_->dummy.data(), GL_UNSIGNED_BYTE, 16, 16)) {
+    OSMesaDestroyContext(impl_->context);
+    throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
+  }
+  const char* defines[3] = {"#define DEPTH_ONLY\n", "", "#define PROJECTOR\n"};
+  for (int k = 0; k < 3; ++k) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, "", kVertexShader);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, defines[k], kFragmentShader);
+    const GLuint prog = glCreateProgram();
+    glAttachShader(prog, vs);
+    glAttachShader(prog, fs);
+    glLinkProgram(prog);
+    GLint ok = 0;
+    glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+    if (!ok) throw std::runtime_error("renderer: shader program does not link");
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    impl_->programs[k] = prog;
+  }
+  std::vector<float> v;
+  std::vector<GLuint> idx;
+  boxMesh(v, idx);
+  impl_->meshes[ShapeType::kBox] = upload(v, idx);
+  v.clear();
+  idx.clear();
+  cylinderMesh(v, idx);
+  impl_->meshes[ShapeType::kCylinder] = upload(v, idx);
+  v.clear();
+  idx.clear();
+  sphereMesh(v, idx);
+  impl_->meshes[ShapeType::kSphere] = upload(v, idx);
+  {
+    // Surface texture: 64^3 texels over a 192 mm tile, three octaves of tiling value noise (3, 12 and 48 mm
+    // cells: random lattices of 64, 16 and 4 per tile, trilinearly upsampled) summed 0.5 / 0.3 / 0.2.
+    const int n = 64;
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<float> unit(0.f, 1.f);
+    std::vector<float> sum(static_cast<size_t>(n) * n * n, 0.f);
+    const int lattices[3] = {64, 16, 4};
+    const float weights[3] = {0.5f, 0.3f, 0.2f};
+    for (int o = 0; o < 3; ++o) {
+      const int m = lattices[o];
+      std::vector<float> lattice(static_cast<size_t>(m) * m * m);
+      for (float& v : lattice) v = unit(rng);
+      auto at = [&](int x, int y, int z) { return lattice[((z % m) * m + (y % m)) * m + (x % m)]; };
+      const float step = static_cast<float>(m) / n;
+      for (int z = 0; z < n; ++z) {
+        for (int y = 0; y < n; ++y) {
+          for (int x = 0; x < n; ++x) {
+            const float fx = x * step, fy = y * step, fz = z * step;
+            const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy), z0 = static_cast<int>(fz);
+            const float ax = fx - x0, ay = fy - y0, az = fz - z0;
+            float v = 0;
+            for (int c = 0; c < 8; ++c) {
+              const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
+              v += at(x0 + dx, y0 + dy, z0 + dz) * (dx ? ax : 1 - ax) * (dy ? ay : 1 - ay) * (dz ? az : 1 - az);
+            }
+            sum[(static_cast<size_t>(z) * n + y) * n + x] += weights[o] * v;
+          }
+        }
+      }
+    }
+    // Stretched to the full range: the sum of octaves clusters round the middle.
+    const auto [lo, hi] = std::minmax_element(sum.begin(), sum.end());
+    const float scale = 255.f / std::max(1e-6f, *hi - *lo);
+    std::vector<uint8_t> values(sum.size());
+    for (size_t i = 0; i < sum.size(); ++i) values[i] = static_cast<uint8_t>(std::lround((sum[i] - *lo) * scale));
+    glGenTextures(1, &impl_->noise);
+    glBindTexture(GL_TEXTURE_3D, impl_->noise);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, n, n, n, 0, GL_RED, GL_UNSIGNED_BYTE, values.data());
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+      glTexParameteri(GL_TEXTURE_3D, wrap, GL_REPEAT);
+    }
+  }
+  impl_->projector_target = makeTarget(Impl::kPatternWidth * 2, Impl::kPatternHeight * 2);
+  glEnable(GL_DEPTH_TEST);
+}
+
+Renderer::~Renderer() {
+  if (impl_ && impl_->context) OSMesaDestroyContext(impl_->context);
+}
+
+RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d& world_from_optical,
+                              const std::vector<VisualPart>& parts, const ProjectorSpec* projector) {
+  Impl& r = *impl_;
+  OSMesaMakeCurrent(r.context, r.dummy.data(), GL_UNSIGNED_BYTE, 16, 16);
+  CameraMaps& maps = r.mapsFor(camera);
+  const Calibration cal = camera.calibration();
+  auto use = [&](Impl::Variant variant) {
+    r.program = r.programs[variant];
+    glUseProgram(r.program);
+    const Eigen::Vector3f light = r.params.light_direction.normalized().cast<float>();
+    glUniform3f(r.uniform("light_direction"), light.x(), light.y(), light.z());
+    glUniform1f(r.uniform("ambient"), static_cast<float>(r.params.ambient));
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_3D, r.noise);
+    glUniform1i(r.uniform("noise"), 2);
+  };
+
+  Eigen::Matrix4f projector_view = Eigen::Matrix4f::Identity(), projector_projection = Eigen::Matrix4f::Identity();
+  if (projector) {
+    // Pass 1: what the projector sees (its linear depth), for the line-of-sight test of pass 2.
+    r.makePattern(*projector);
+    const Target& pt = r.projector_target;
+    const double pfx = 0.5 * pt.width / std::tan(0.5 * projector->hfov);
+    const double pheight = pt.width / projector->aspect;
+    const double pfy = pfx * pt.height / pheight;
+    projector_view = viewOf(projector->pose);
+    projector_projection = projectionOf(pt.width, pt.height, pfx, pfy, 0.5 * (pt.width - 1), 0.5 * (pt.height - 1),
+                                        r.params.near, r.params.far);
+    glBindFramebuffer(GL_FRAMEBUFFER, pt.fbo);
+    glViewport(0, 0, pt.width, pt.height);
+    const float far_depth[4] = {static_cast<float>(r.params.far * 10), 0, 0, 0};
+    glClearBufferfv(GL_COLOR, 1, far_depth);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    use(Impl::kDepthOnly);
+    r.draw(parts, projector_view, projector_projection);
+  }
+
+  // Pass 2: the camera's pinhole canvas.
+  const Target& t = maps.target;
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+  glViewport(0, 0, t.width, t.height);
+  const float black[4] = {0, 0, 0, 1}, no_depth[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, black);
+  glClearBufferfv(GL_COLOR, 1, no_depth);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  use(projector ? Impl::kProjector : Impl::kPlain);
+  if (projector) {
+    glUniformMatrix4fv(r.uniform("projector_view"), 1, GL_FALSE, projector_view.data());
+    glUniformMatrix4fv(r.uniform("projector_projection"), 1, GL_FALSE, projector_projection.data());
+    glUniform1f(r.uniform("projector_brightness"), static_cast<float>(projector->brightness));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r.projector_target.depth_out);
+    glUniform1i(r.uniform("projector_depth"), 0);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, r.pattern);
+    glUniform1i(r.uniform("projector_pattern"), 1);
+  }
+  const Eigen::Matrix4f projection =
+      projectionOf(t.width, t.height, cal.K[0], cal.K[4], maps.canvas_cx, maps.canvas_cy, r.params.near, r.params.far);
+  r.draw(parts, viewOf(world_from_optical), projection);
+
+  cv::Mat rgba(t.height, t.width, CV_8UC4), depth(t.height, t.width, CV_32FC1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, t.width, t.height, GL_RED, GL_FLOAT, depth.data);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  // OpenGL's rows run bottom-up.
+  cv::flip(rgba, rgba, 0);
+  cv::flip(depth, depth, 0);
+  cv::Mat rgb;
+  cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
+
+  RenderOutput out;
+  cv::remap(rgb, out.colour, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  // Depth: interpolated on surfaces (exact for a plane to well under a micrometre), nearest across edges, where
+  // interpolation would invent points between the two surfaces.
+  cv::Mat linear, nearest;
+  cv::remap(depth, linear, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  cv::remap(depth, nearest, maps.map_x, maps.map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+  cv::Mat edge = cv::abs(linear - nearest) > 0.002f;
+  linear.copyTo(out.depth);
+  nearest.copyTo(out.depth, edge);
+  return out;
+}
+
+cv::Mat toRawImage(const cv::Mat& rgb, bool bayer, double noise_sd, uint32_t seed) {
+  CV_Assert(rgb.type() == CV_8UC3);
+  cv::Mat noisy;
+  rgb.convertTo(noisy, CV_32FC3);
+  if (noise_sd > 0) {
+    cv::Mat noise(rgb.size(), CV_32FC3);
+    cv::RNG rng(seed);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, noise_sd);
+    noisy += noise;
+  }
+  cv::Mat quantised;
+  noisy.convertTo(quantised, CV_8UC3);  // rounds and saturates: the 8-bit sensor output
+  cv::Mat out(rgb.size(), CV_8UC1);
+  if (!bayer) {
+    cv::cvtColor(quantised, out, cv::COLOR_RGB2GRAY);
+    return out;
+  }
+  // BGGR: even rows B G B G ..., odd rows G R G R ...
+  for (int v = 0; v < out.rows; ++v) {
+    const cv::Vec3b* in = quantised.ptr<cv::Vec3b>(v);
+    uint8_t* o = out.ptr<uint8_t>(v);
+    for (int u = 0; u < out.cols; ++u) {
+      const int channel = (v % 2 == 0) ? (u % 2 == 0 ? 2 : 1) : (u % 2 == 0 ? 1 : 0);  // RGB index
+      o[u] = in[u][channel];
+    }
+  }
+  return out;
+}
+
+}  // namespace pr2_sim_bullet

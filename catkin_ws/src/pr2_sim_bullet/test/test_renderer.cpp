@@ -1,0 +1,174 @@
+#include "pr2_sim_bullet/renderer.h"
+#include "pr2_sim_bullet/world.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+using namespace pr2_sim_bullet;
+
+namespace {
+
+const char* kScene = R"(
+table: {height: 0.75, centre: [0.5, 0.0], size: [1.2, 0.8]}
+objects:
+  - {name: box, shape: box, size: [0.06, 0.10, 0.08], mass: 0.3, pose: {xyz: [0.45, -0.05, 0.79], rpy: [0, 0, 0.4]}}
+  - {name: can, shape: cylinder, size: {diameter: 0.065, height: 0.10}, mass: 0.3, pose: {xyz: [0.52, 0.08, 0.80]}}
+  - {name: ball, shape: sphere, size: {diameter: 0.06}, mass: 0.1, pose: {xyz: [0.36, 0.07, 0.78]}}
+)";
+
+/// Optical frame at @p eye looking at @p target, image x horizontal (world up is image up).
+Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear().col(0) = x;
+  t.linear().col(1) = y;
+  t.linear().col(2) = z;
+  t.translation() = eye;
+  return t;
+}
+
+/// Whether (u, v) lies on or next to an edge, where a sample is ambiguous: the depth within two pixels is not a
+/// plane (its second differences exceed @p step) or jumps.
+bool nearEdge(const cv::Mat& depth, int u, int v, float step) {
+  auto at = [&](int uu, int vv) { return depth.at<float>(vv, uu); };
+  if (u < 3 || v < 3 || u >= depth.cols - 3 || v >= depth.rows - 3) return true;
+  for (int k = 1; k <= 2; ++k) {
+    for (int dv = -2; dv <= 2; ++dv) {
+      for (int du = -2; du <= 2; ++du) {
+        const int uu = u + du, vv = v + dv;
+        if (at(uu, vv) <= 0) return true;
+        if (std::abs(at(uu - 1, vv) + at(uu + 1, vv) - 2 * at(uu, vv)) > step) return true;
+        if (std::abs(at(uu, vv - 1) + at(uu, vv + 1) - 2 * at(uu, vv)) > step) return true;
+      }
+    }
+  }
+  return false;
+}
+
+Eigen::Vector3d pixelRay(const CameraModel& camera, const Eigen::Isometry3d& optical, int u, int v) {
+  const Eigen::Vector2d n = camera.undistort(Eigen::Vector2d(u, v));
+  return optical.linear() * Eigen::Vector3d(n.x(), n.y(), 1.0);
+}
+
+/// Whether the projector's rays to the surface points seen at (u, v) and 4 pixels around it are all blocked.
+bool deepInShadow(const World& world, const CameraModel& camera, const Eigen::Isometry3d& optical, const cv::Mat& depth,
+                  const Eigen::Vector3d& projector, int u, int v) {
+  for (const auto& [du, dv] : {std::pair{0, 0}, {4, 0}, {-4, 0}, {0, 4}, {0, -4}, {4, 4}, {-4, -4}, {4, -4}, {-4, 4}}) {
+    const int uu = u + du, vv = v + dv;
+    if (uu < 0 || vv < 0 || uu >= depth.cols || vv >= depth.rows || !(depth.at<float>(vv, uu) > 0)) return false;
+    const Eigen::Vector3d p =
+        optical * (depth.at<float>(vv, uu) * pixelRay(camera, Eigen::Isometry3d::Identity(), uu, vv));
+    Eigen::Vector3d hit;
+    if (!world.rayCast(projector, projector + 1.2 * (p - projector), hit) || (hit - p).norm() < 0.01) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(Renderer, DepthEqualsBulletRayCasts) {
+  World world;
+  world.load(parseScene(kScene, "render.yaml"));
+  Renderer renderer;
+  const CameraModel camera = CameraModel::wge100Gripper();
+  const Eigen::Isometry3d optical = lookAt({0.22, 0.0, 0.98}, {0.47, 0.0, 0.77});
+  const RenderOutput out = renderer.render(camera, optical, world.visuals());
+  ASSERT_EQ(out.depth.cols, 640);
+  ASSERT_EQ(out.depth.rows, 480);
+  int compared = 0, near_range = 0;
+  double worst = 0;
+  for (int v = 4; v < 476; v += 6) {
+    for (int u = 4; u < 636; u += 6) {
+      const float d = out.depth.at<float>(v, u);
+      if (!(d >= 0.1f && d <= 0.6f) || nearEdge(out.depth, u, v, 0.0003f)) continue;
+      Eigen::Vector3d hit;
+      const Eigen::Vector3d dir = pixelRay(camera, optical, u, v);
+      ASSERT_TRUE(world.rayCast(optical.translation(), optical.translation() + 2.0 * dir, hit)) << u << " " << v;
+      const double z = (optical.inverse() * hit).z();
+      worst = std::max(worst, std::abs(z - d));
+      EXPECT_NEAR(z, d, 0.0005) << "pixel " << u << ", " << v;
+      ++compared;
+      near_range += d < 0.3f;
+    }
+  }
+  EXPECT_GT(compared, 2000);
+  EXPECT_GT(near_range, 100) << "the near field should be in the comparison";
+  RecordProperty("worst_depth_error_um", static_cast<int>(worst * 1e6));
+}
+
+TEST(Renderer, ProjectorDotsOnlyWhereTheProjectorSeesTheSurface) {
+  World world;
+  // A tall box between the projector and the table casts a projector shadow that the camera (5 cm beside it) sees.
+  world.load(parseScene(R"(
+table: {height: 0.75, centre: [0.5, 0.0], size: [1.2, 0.8]}
+objects:
+  - {name: post, shape: box, size: [0.04, 0.04, 0.20], mass: 0.3, pose: {xyz: [0.40, 0.0, 0.85]}}
+)",
+                        "shadow.yaml"));
+  Renderer renderer;
+  const CameraModel camera = CameraModel::wge100Gripper();
+  const Eigen::Isometry3d optical = lookAt({0.20, 0.0, 1.02}, {0.48, 0.0, 0.75});
+  ProjectorSpec projector;
+  projector.pose = lookAt({0.20, 0.05, 1.02}, {0.48, 0.05, 0.75});
+  const std::vector<VisualPart> parts = world.visuals();
+  const RenderOutput off = renderer.render(camera, optical, parts);
+  const RenderOutput on = renderer.render(camera, optical, parts, &projector);
+  int lit = 0, lit_dots = 0, shadow = 0, shadow_dots = 0;
+  for (int v = 3; v < 477; v += 2) {
+    for (int u = 3; u < 637; u += 2) {
+      const float d = on.depth.at<float>(v, u);
+      if (!(d > 0.05f) || nearEdge(on.depth, u, v, 0.0003f)) continue;
+      const Eigen::Vector3d p = optical * (d * pixelRay(camera, Eigen::Isometry3d::Identity(), u, v));
+      // In the projector's field? (its optical z forward, about 1.7 rad wide, 4:3)
+      const Eigen::Vector3d q = projector.pose.inverse() * p;
+      if (q.z() <= 0 || std::abs(q.x() / q.z()) > 0.9 * std::tan(0.85) ||
+          std::abs(q.y() / q.z()) > 0.9 * std::tan(0.85) * 0.75) {
+        continue;
+      }
+      Eigen::Vector3d hit;
+      const Eigen::Vector3d from = projector.pose.translation();
+      const bool reaches = world.rayCast(from, from + 1.2 * (p - from), hit) && (hit - p).norm() < 0.004;
+      const cv::Vec3b a = on.colour.at<cv::Vec3b>(v, u), b = off.colour.at<cv::Vec3b>(v, u);
+      const int brighter = a[1] - b[1];
+      if (reaches) {
+        ++lit;
+        lit_dots += brighter > 15;
+      } else if (deepInShadow(world, camera, optical, on.depth, projector.pose.translation(), u, v)) {
+        ++shadow;
+        shadow_dots += brighter != 0;
+      }
+    }
+  }
+  EXPECT_GT(lit, 5000);
+  EXPECT_GT(shadow, 300) << "the post's projector shadow should be in view";
+  EXPECT_GT(static_cast<double>(lit_dots) / lit, 0.05) << "lit surfaces carry dots";
+  EXPECT_EQ(shadow_dots, 0) << "no dots where the projector has no line of sight";
+}
+
+TEST(Renderer, TexturedSurfacesAndRawBayerImages) {
+  World world;
+  world.load(parseScene(kScene, "render.yaml"));
+  Renderer renderer;
+  const CameraModel camera = CameraModel::wge100Gripper();
+  const RenderOutput out = renderer.render(camera, lookAt({0.22, 0.0, 0.98}, {0.47, 0.0, 0.77}), world.visuals());
+  // The table's texture: a 20 x 20 patch of the image centre is not flat.
+  cv::Mat grey;
+  cv::cvtColor(out.colour, grey, cv::COLOR_RGB2GRAY);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(grey(cv::Rect(310, 400, 20, 20)), mean, sd);
+  EXPECT_GT(sd[0], 4.0);
+  // Bayer BGGR of a pure red image: only the odd-row, odd-column sites carry it.
+  const cv::Mat red(4, 4, CV_8UC3, cv::Scalar(200, 0, 0));  // RGB
+  const cv::Mat raw = toRawImage(red, true, 0.0, 1);
+  EXPECT_EQ(raw.at<uint8_t>(1, 1), 200);
+  EXPECT_EQ(raw.at<uint8_t>(0, 0), 0);
+  EXPECT_EQ(raw.at<uint8_t>(0, 1), 0);
+  const cv::Mat noisy = toRawImage(out.colour, false, 2.0, 3);
+  EXPECT_EQ(noisy.type(), CV_8UC1);
+  EXPECT_FALSE(cv::countNonZero(noisy != toRawImage(out.colour, false, 0.0, 3)) == 0) << "noise is added";
+  EXPECT_EQ(cv::countNonZero(noisy != toRawImage(out.colour, false, 2.0, 3)), 0) << "seeded";
+}
