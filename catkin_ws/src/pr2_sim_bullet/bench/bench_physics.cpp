@@ -85,7 +85,7 @@ void BM_StereoPairRender(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["rss_MB"] = residentMegabytes();
 }
-BENCHMARK(BM_StereoPairRender)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StereoPairRender)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

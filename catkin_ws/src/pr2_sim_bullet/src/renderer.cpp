@@ -272,6 +272,14 @@ struct CameraMaps {
   Target target;
 };
 
+bool sameParts(const std::vector<VisualPart>& a, const std::vector<VisualPart>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i].shape != b[i].shape || a[i].size != b[i].size || !(a[i].pose.matrix() == b[i].pose.matrix())) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -285,6 +293,9 @@ struct Renderer::Impl {
   std::map<std::tuple<int, int, double, double, double, double, std::array<double, 5>>, CameraMaps> cameras;
   Target projector_target;
   GLuint pattern = 0, noise = 0;
+  bool shadow_valid = false;  // the projector pass below holds shadow_parts seen from shadow_pose
+  Eigen::Isometry3d shadow_pose = Eigen::Isometry3d::Identity();
+  std::vector<VisualPart> shadow_parts;
   uint32_t pattern_seed = 0;
   int pattern_dots = -1;
   static constexpr int kPatternWidth = 512, kPatternHeight = 384;
@@ -294,7 +305,17 @@ struct Renderer::Impl {
   void draw(const std::vector<VisualPart>& parts, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection) {
     glUniformMatrix4fv(uniform("view"), 1, GL_FALSE, view.data());
     glUniformMatrix4fv(uniform("projection"), 1, GL_FALSE, projection.data());
-    for (const VisualPart& p : parts) {
+    // Front to back, large surfaces (the table) last: llvmpipe then skips shading most hidden fragments.
+    const Eigen::Vector3d eye = Eigen::Isometry3d(view.cast<double>()).inverse().translation();
+    std::vector<const VisualPart*> order;
+    for (const VisualPart& p : parts) order.push_back(&p);
+    std::sort(order.begin(), order.end(), [&](const VisualPart* a, const VisualPart* b) {
+      const bool big_a = a->size.maxCoeff() > 0.5, big_b = b->size.maxCoeff() > 0.5;
+      if (big_a != big_b) return big_b;
+      return (a->pose.translation() - eye).squaredNorm() < (b->pose.translation() - eye).squaredNorm();
+    });
+    for (const VisualPart* part : order) {
+      const VisualPart& p = *part;
       Eigen::Affine3d model = p.pose * Eigen::Scaling(p.size);
       const Eigen::Matrix4f m = model.matrix().cast<float>();
       const Eigen::Matrix3f nm = model.linear().inverse().transpose().cast<float>();
@@ -341,7 +362,8 @@ struct Renderer::Impl {
       for (int u = 0; u < w; ++u) {
         const Eigen::Vector2d& n = rays[static_cast<size_t>(v) * w + u];
         m.map_x.at<float>(v, u) = static_cast<float>(fx * n.x() + m.canvas_cx);
-        m.map_y.at<float>(v, u) = static_cast<float>(fy * n.y() + m.canvas_cy);
+        // OpenGL's rows run bottom-up: the map reads the canvas as it comes back, without a flip.
+        m.map_y.at<float>(v, u) = static_cast<float>(m.canvas_height - 1 - (fy * n.y() + m.canvas_cy));
       }
     }
     m.target = makeTarget(m.canvas_width, m.canvas_height);
@@ -463,7 +485,7 @@ Renderer::Renderer(const RenderParams& params) : impl_(std::make_unique<Impl>())
       glTexParameteri(GL_TEXTURE_3D, wrap, GL_REPEAT);
     }
   }
-  impl_->projector_target = makeTarget(Impl::kPatternWidth * 2, Impl::kPatternHeight * 2);
+  impl_->projector_target = makeTarget(Impl::kPatternWidth, Impl::kPatternHeight);
   glEnable(GL_DEPTH_TEST);
 }
 
@@ -499,13 +521,19 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
     projector_view = viewOf(projector->pose);
     projector_projection = projectionOf(pt.width, pt.height, pfx, pfy, 0.5 * (pt.width - 1), 0.5 * (pt.height - 1),
                                         r.params.near, r.params.far);
-    glBindFramebuffer(GL_FRAMEBUFFER, pt.fbo);
-    glViewport(0, 0, pt.width, pt.height);
-    const float far_depth[4] = {static_cast<float>(r.params.far * 10), 0, 0, 0};
-    glClearBufferfv(GL_COLOR, 1, far_depth);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    use(Impl::kDepthOnly);
-    r.draw(parts, projector_view, projector_projection);
+    // The two cameras of a pair see the same projector pass: redraw it only when the projector or a part moved.
+    if (!r.shadow_valid || !(r.shadow_pose.matrix() == projector->pose.matrix()) || !sameParts(r.shadow_parts, parts)) {
+      glBindFramebuffer(GL_FRAMEBUFFER, pt.fbo);
+      glViewport(0, 0, pt.width, pt.height);
+      const float far_depth[4] = {static_cast<float>(r.params.far * 10), 0, 0, 0};
+      glClearBufferfv(GL_COLOR, 1, far_depth);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      use(Impl::kDepthOnly);
+      r.draw(parts, projector_view, projector_projection);
+      r.shadow_valid = true;
+      r.shadow_pose = projector->pose;
+      r.shadow_parts = parts;
+    }
   }
 
   // Pass 2: the camera's pinhole canvas.
@@ -539,14 +567,10 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, t.width, t.height, GL_RED, GL_FLOAT, depth.data);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  // OpenGL's rows run bottom-up.
-  cv::flip(rgba, rgba, 0);
-  cv::flip(depth, depth, 0);
-  cv::Mat rgb;
-  cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
-
   RenderOutput out;
-  cv::remap(rgb, out.colour, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  cv::Mat colour;
+  cv::remap(rgba, colour, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  cv::cvtColor(colour, out.colour, cv::COLOR_RGBA2RGB);
   // Depth: interpolated on surfaces (exact for a plane to well under a micrometre), nearest across edges, where
   // interpolation would invent points between the two surfaces.
   cv::Mat linear, nearest;
