@@ -115,6 +115,18 @@ GripperDescription parseGripperUrdf(const std::string& xml, const std::string& s
   std::vector<FingerDescription> fingers;
   for (const urdf::JointSharedPtr& j : root->child_joints) {
     const std::string where = "joint " + j->name;
+    if (j->type == urdf::Joint::FIXED) {
+      const urdf::LinkConstSharedPtr frame = model->getLink(j->child_link_name);
+      if (!frame || !frame->collision_array.empty() || !frame->visual_array.empty() || !frame->child_joints.empty()) {
+        fail(source, where, "fixed joints may only carry sensor frames (links without geometry or children)");
+      }
+      try {
+        out.frames[j->child_link_name] = toEigen(j->parent_to_joint_origin_transform);
+      } catch (const std::invalid_argument& e) {
+        fail(source, where + ".origin", e.what());
+      }
+      continue;
+    }
     if (j->type != urdf::Joint::PRISMATIC) fail(source, where, "gripper fingers must be prismatic joints");
     FingerDescription f;
     f.joint = j->name;

@@ -397,6 +397,9 @@ FingerStatus World::fingerStatus() const { return handOf(impl_->hand).fingerStat
 void World::teleportHand(const Eigen::Isometry3d& pose, double gap) { handOf(impl_->hand).teleport(pose, gap); }
 Eigen::Isometry3d World::palmPose() const { return handOf(impl_->hand).palmPose(); }
 Eigen::Isometry3d World::fingertipPose(int finger) const { return handOf(impl_->hand).fingertipPose(finger); }
+Eigen::Isometry3d World::gripperFramePose(const std::string& frame) const {
+  return handOf(impl_->hand).palmPose() * gripper_->frames.at(frame);
+}
 double World::fingerPosition(int finger) const { return handOf(impl_->hand).fingerPosition(finger); }
 std::vector<FingertipContact> World::fingertipContacts() const { return handOf(impl_->hand).fingertipContacts(); }
 double World::handContactForce() const { return handOf(impl_->hand).contactForce(); }

@@ -64,6 +64,19 @@ TEST(GripperUrdf, LoadsThePr2Gripper) {
   EXPECT_GT(g.fingers[0].axis.y(), 0.99);
   EXPECT_LT(g.fingers[1].axis.y(), -0.99);
   EXPECT_EQ(g.palm.collision.size(), 1u);
+  // The stereo pair: 30 mm baseline along the left camera's image x, looking forward and down at the fingertips.
+  const Eigen::Isometry3d left = g.frames.at("r_gripper_stereo_left_optical_frame");
+  const Eigen::Isometry3d right = g.frames.at("r_gripper_stereo_right_optical_frame");
+  const Eigen::Vector3d baseline = left.inverse() * right.translation();
+  EXPECT_NEAR(baseline.x(), 0.03, 1e-6);
+  EXPECT_NEAR(baseline.y(), 0.0, 1e-6);
+  EXPECT_NEAR(baseline.z(), 0.0, 1e-6);
+  EXPECT_TRUE(left.linear().isApprox(right.linear(), 1e-9));
+  const Eigen::Vector3d tips_in_camera = left.inverse() * Eigen::Vector3d(0.17, 0.0, 0.0);
+  EXPECT_GT(tips_in_camera.z(), 0.10) << "the fingertips lie beyond the 10 cm minimum range";
+  EXPECT_LT(std::abs(tips_in_camera.x() / tips_in_camera.z()), 0.3) << "and near the middle of the view";
+  EXPECT_LT(std::abs(tips_in_camera.y() / tips_in_camera.z()), 0.3);
+  EXPECT_EQ(g.frames.count("r_gripper_projector_optical_frame"), 1u);
 }
 
 TEST(GripperUrdf, BadFilesNameTheProblem) {

@@ -1,10 +1,13 @@
 #include "pr2_sim_bullet/renderer.h"
+#include "pr2_sim_bullet/stereo_rig.h"
+#include "pr2_sim_bullet/urdf_loader.h"
 #include "pr2_sim_bullet/world.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <string>
 
 using namespace pr2_sim_bullet;
 
@@ -171,4 +174,42 @@ TEST(Renderer, TexturedSurfacesAndRawBayerImages) {
   EXPECT_EQ(noisy.type(), CV_8UC1);
   EXPECT_FALSE(cv::countNonZero(noisy != toRawImage(out.colour, false, 0.0, 3)) == 0) << "noise is added";
   EXPECT_EQ(cv::countNonZero(noisy != toRawImage(out.colour, false, 2.0, 3)), 0) << "seeded";
+}
+
+TEST(StereoRig, AlternateModeLightsEveryOtherPairAndTheCamerasSeeTheFingertips) {
+  World world;
+  world.setGripper(loadGripperUrdf(std::string(URDF_DIR) + "/pr2_gripper.urdf"),
+                   Eigen::Isometry3d(Eigen::Translation3d(0.20, 0.0, 0.86)));
+  world.load(parseScene(kScene, "render.yaml"));
+  Renderer renderer;
+  StereoRig rig(renderer, CameraModel::wge100Gripper());
+  rig.setMode(ProjectorMode::kAlternate);
+  const StereoFrame a = rig.capture(world), b = rig.capture(world), c = rig.capture(world);
+  EXPECT_TRUE(a.projector_on);
+  EXPECT_FALSE(b.projector_on);
+  EXPECT_TRUE(c.projector_on);
+  EXPECT_EQ(b.sequence, a.sequence + 1);
+  // Lit and plain exposures of the same scene differ only by the dots: the lit one is brighter, never darker.
+  cv::Mat diff;
+  cv::subtract(b.left.colour, a.left.colour, diff);
+  EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
+  const cv::Mat changed = a.left.colour != b.left.colour;
+  EXPECT_GT(cv::countNonZero(changed.reshape(1)), 1000);
+  // The fingertips are in view of both cameras, about 16 cm away (beyond the camera's 10 cm minimum range).
+  for (const RenderOutput* img : {&a.left, &a.right}) {
+    const Eigen::Isometry3d optical = world.gripperFramePose(img == &a.left ? "r_gripper_stereo_left_optical_frame"
+                                                                            : "r_gripper_stereo_right_optical_frame");
+    // The middle of the left fingertip's top face (the camera looks down on it).
+    const Eigen::Vector3d tip = optical.inverse() * world.fingertipPose(0) * Eigen::Vector3d(0.016, -0.0075, 0.0115);
+    const Eigen::Vector2d px = rig.camera().distort(tip.head<2>() / tip.z());
+    ASSERT_TRUE(px.x() >= 0 && px.x() < 640 && px.y() >= 0 && px.y() < 480);
+    const float d = img->depth.at<float>(static_cast<int>(px.y()), static_cast<int>(px.x()));
+    EXPECT_NEAR(d, tip.z(), 0.002) << "the left fingertip is what the camera sees there";
+    EXPECT_GT(d, 0.09);
+  }
+  rig.setMode(ProjectorMode::kOff);
+  EXPECT_FALSE(rig.capture(world).projector_on);
+  rig.setMode(ProjectorMode::kOn);
+  EXPECT_TRUE(rig.capture(world).projector_on);
+  EXPECT_TRUE(rig.capture(world).projector_on);
 }

@@ -88,4 +88,29 @@
     <limit lower="0" upper="0.045" effort="100" velocity="0.04"/>
     <mimic joint="r_gripper_l_finger_joint"/>
   </joint>
+
+  <!--
+    Sensor frames (links without geometry on fixed joints). The near-field stereo camera sits on top of the palm as
+    in the paper's figure 3, 10 cm above the palm's centre plane, 30 mm baseline along G y, looking forward and 34 deg
+    down over the palm's front edge so that the space between the fingertips (about 16 cm away, beyond the 10 cm
+    minimum range) is in the middle of the view; the dot projector sits between and above the two cameras. Optical frames: z forward, x image right (-G y), y image down.
+  -->
+  <link name="r_gripper_stereo_left_optical_frame"/>
+  <link name="r_gripper_stereo_right_optical_frame"/>
+  <link name="r_gripper_projector_optical_frame"/>
+  <joint name="r_gripper_stereo_left_joint" type="fixed">
+    <parent link="r_gripper_palm_link"/>
+    <child link="r_gripper_stereo_left_optical_frame"/>
+    <origin xyz="0.05 0.015 0.10" rpy="-2.1642 0 -1.5708"/>
+  </joint>
+  <joint name="r_gripper_stereo_right_joint" type="fixed">
+    <parent link="r_gripper_palm_link"/>
+    <child link="r_gripper_stereo_right_optical_frame"/>
+    <origin xyz="0.05 -0.015 0.10" rpy="-2.1642 0 -1.5708"/>
+  </joint>
+  <joint name="r_gripper_projector_joint" type="fixed">
+    <parent link="r_gripper_palm_link"/>
+    <child link="r_gripper_projector_optical_frame"/>
+    <origin xyz="0.05 0.0 0.115" rpy="-2.1642 0 -1.5708"/>
+  </joint>
 </robot>

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -47,13 +48,16 @@ struct GripperDescription {
   std::string source;
   LinkDescription palm;
   std::array<FingerDescription, 2> fingers;  ///< [0] left (axis towards +y of the palm), [1] right
+  /// Sensor frames on fixed joints from the palm (links without geometry): name -> palm_from_frame.
+  std::map<std::string, Eigen::Isometry3d> frames;
   /// Largest gap between the pads, m: the sum of the two upper limits.
   double maxOpening() const { return fingers[0].upper + fingers[1].upper; }
 };
 
-/// Reads the gripper URDF. Throws SceneError naming the file, the link or joint and the field: not exactly two
-/// prismatic joints from the root, a link without collision geometry, a mesh (not supported for the gripper), a
-/// non-positive mass or size, bad limits.
+/// Reads the gripper URDF: the root link is the palm, two prismatic joints carry the fingertips, fixed joints to
+/// links without geometry are sensor frames. Throws SceneError naming the file, the link or joint and the field:
+/// not exactly two prismatic joints from the root, a fixed joint to a link with geometry, a link without collision
+/// geometry, a mesh (not supported for the gripper), a non-positive mass or size, bad limits.
 GripperDescription loadGripperUrdf(const std::string& path);
 /// As loadGripperUrdf, from text; @p source names it in errors.
 GripperDescription parseGripperUrdf(const std::string& xml, const std::string& source);

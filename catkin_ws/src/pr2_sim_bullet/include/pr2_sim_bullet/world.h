@@ -150,6 +150,8 @@ class World {
   Eigen::Isometry3d palmPose() const;
   /// world_from_fingertip of finger 0 (left) or 1 (right).
   Eigen::Isometry3d fingertipPose(int finger) const;
+  /// world_from_frame of a sensor frame of the gripper (GripperDescription::frames); std::out_of_range if unknown.
+  Eigen::Isometry3d gripperFramePose(const std::string& frame) const;
   /// Joint value of finger 0 or 1 (its pad's distance from the palm's centre plane), m.
   double fingerPosition(int finger) const;
   /// Contacts on the fingertips after the last step.
