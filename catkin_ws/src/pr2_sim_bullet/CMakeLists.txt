@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS nodelet pluginlib reactive_tactile roscpp sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs gripper_stereo_driver message_generation nodelet
+  pluginlib reactive_tactile rosgraph_msgs roscpp roslib sensor_msgs std_srvs tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 # Debian's BulletConfig.cmake gives relative paths; its pkg-config file is complete.
@@ -19,10 +20,14 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 # Headless OpenGL: OSMesa on Mesa's llvmpipe (no GPU, no display).
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
+add_service_files(FILES LoadScene.srv GetObjectPoses.srv)
+generate_messages(DEPENDENCIES geometry_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES pr2_sim_bullet_core
-  CATKIN_DEPENDS nodelet reactive_tactile roscpp sensor_msgs
+  CATKIN_DEPENDS actionlib geometry_msgs gripper_stereo_driver message_runtime nodelet reactive_tactile rosgraph_msgs roscpp sensor_msgs
+    std_srvs
   DEPENDS EIGEN3 YAML_CPP OpenCV)  # Bullet stays private: world.h hides it behind a pimpl
 
 include_directories(include)
@@ -36,9 +41,9 @@ target_link_libraries(pr2_sim_bullet_core ${BULLET_LIBRARIES} ${urdfdom_LIBRARIE
   ${catkin_LIBRARIES} yaml-cpp)
 
 # ROS layer.
-add_library(pr2_sim_bullet_nodelets src/nodelets/camera_info_publisher.cpp
-  src/nodelets/camera_info_publisher_nodelet.cpp)
+add_library(pr2_sim_bullet_nodelets src/nodelets/simulator.cpp src/nodelets/simulator_nodelet.cpp)
 target_link_libraries(pr2_sim_bullet_nodelets pr2_sim_bullet_core ${catkin_LIBRARIES})
+add_dependencies(pr2_sim_bullet_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS pr2_sim_bullet_core pr2_sim_bullet_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -59,7 +64,12 @@ if(CATKIN_ENABLE_TESTING)
     URDF_DIR="${CMAKE_CURRENT_SOURCE_DIR}/urdf")
   target_include_directories(${PROJECT_NAME}_test_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_core pr2_sim_bullet_core ${OpenCV_LIBRARIES} gtest_main)
-  add_rostest(test/camera_info_hz.test)
+  add_rostest(test/sim_hz.test)
+  add_rostest_gtest(${PROJECT_NAME}_test_simulator test/simulator_api.test test/test_simulator.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_simulator ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_simulator ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(${PROJECT_NAME}_test_stereo_cloud test/stereo_image_proc.test test/test_stereo_cloud.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_stereo_cloud pr2_sim_bullet_core ${catkin_LIBRARIES})
 endif()
 
 # Benchmarks (Google Benchmark); built with the workspace, run by scripts/bench.

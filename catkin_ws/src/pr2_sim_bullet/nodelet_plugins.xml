@@ -1,5 +1,5 @@
 <library path="lib/libpr2_sim_bullet_nodelets">
-  <class name="pr2_sim_bullet/camera_info_publisher" type="pr2_sim_bullet::CameraInfoPublisherNodelet" base_class_type="nodelet::Nodelet">
-    <description>Calibration (CameraInfo) of the simulated WGE100 gripper stereo pair.</description>
+  <class name="pr2_sim_bullet/simulator" type="pr2_sim_bullet::SimulatorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Bullet simulator of the PR2 gripper: clock, tf, stereo frames with projector, pressure, actions.</description>
   </class>
 </library>

@@ -10,6 +10,17 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>actionlib</depend>
+  <depend>geometry_msgs</depend>
+  <depend>gripper_stereo_driver</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>roslib</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2_ros</depend>
 
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
@@ -24,6 +35,7 @@
   <depend>libosmesa6-dev</depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>stereo_image_proc</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>roslaunch</test_depend>
 

@@ -180,7 +180,7 @@ double Hand::fingerSpeed(int finger) const {
   return axis.dot(fromBullet(tips_[finger].body->getLinearVelocity() - palm_v));
 }
 
-void Hand::startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact) {
+void Hand::startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact, double stop_force) {
   const Eigen::Matrix3d r = target.linear();
   if (!target.matrix().allFinite() || !((r * r.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6) ||
       !(r.determinant() > 0)) {
@@ -194,6 +194,7 @@ void Hand::startMove(const Eigen::Isometry3d& target, double speed, bool stop_on
   duration_ = std::max(distance / std::max(speed, 1e-6), angle / std::max(params_.angular_speed, 1e-6));
   elapsed_ = unreached_time_ = 0;
   stop_on_contact_ = stop_on_contact;
+  stop_force_ = stop_force > 0 ? stop_force : params_.stop_force;
   move_ = MoveStatus();
   move_.state = MoveStatus::State::kMoving;
 }
@@ -334,7 +335,7 @@ void Hand::postStep() {
       move_.contact_point = fromBullet(point_of[hardest]);
     }
   };
-  if (stop_on_contact_ && contact_force_ > params_.stop_force) {
+  if (stop_on_contact_ && contact_force_ > stop_force_) {
     finish(MoveStatus::State::kContact);
     holdHere();
     return;

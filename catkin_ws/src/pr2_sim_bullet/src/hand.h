@@ -32,7 +32,7 @@ class Hand {
   void preStep();
   void postStep();
 
-  void startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact);
+  void startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact, double stop_force);
   void stopMove();
   const MoveStatus& moveStatus() const { return move_; }
   void commandFingers(double gap, double max_effort);
@@ -78,6 +78,7 @@ class Hand {
   Eigen::Isometry3d start_ = Eigen::Isometry3d::Identity(), goal_ = Eigen::Isometry3d::Identity();
   double duration_ = 0, elapsed_ = 0, unreached_time_ = 0;
   bool stop_on_contact_ = false;
+  double stop_force_ = 0;
   MoveStatus move_;
 
   double finger_target_ = 0, finger_effort_ = 0, stall_time_ = 0, mean_speed_ = 0, mean_effort_ = 0;

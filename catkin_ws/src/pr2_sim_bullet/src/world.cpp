@@ -387,8 +387,8 @@ const GripperDescription& World::gripper() const {
   handOf(impl_->hand);
   return *gripper_;
 }
-void World::startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact) {
-  handOf(impl_->hand).startMove(target, speed, stop_on_contact);
+void World::startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact, double stop_force) {
+  handOf(impl_->hand).startMove(target, speed, stop_on_contact, stop_force);
 }
 void World::stopMove() { handOf(impl_->hand).stopMove(); }
 const MoveStatus& World::moveStatus() const { return handOf(impl_->hand).moveStatus(); }

@@ -137,7 +137,8 @@ class World {
   /// HandParams::angular_speed). With @p stop_on_contact the hand stops where the contact force first exceeds
   /// HandParams::stop_force. Replaces a move in progress. Throws std::invalid_argument for a non-finite pose, a
   /// rotation that is not orthonormal, or a speed that is not positive.
-  void startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact);
+  /// @p stop_force (N) replaces HandParams::stop_force for this move when positive.
+  void startMove(const Eigen::Isometry3d& target, double speed, bool stop_on_contact, double stop_force = 0.0);
   /// Holds the palm where it is now (ends a move as kIdle).
   void stopMove();
   const MoveStatus& moveStatus() const;

@@ -1,0 +1,24 @@
+<launch>
+  <!-- The Bullet simulator in a named nodelet manager (the stereo driver can join it for zero-copy frames).
+       Everything runs headless (OSMesa rendering, no window); `headless` is kept for launch files that pass it. -->
+  <arg name="scene" default="$(find pr2_sim_bullet)/scenes/soup_can.yaml"/>
+  <arg name="manager" default="sim_manager"/>
+  <arg name="start_manager" default="true"/>
+  <arg name="camera_rate" default="10.0"/>         <!-- Hz of simulated time, gripper and head pairs -->
+  <arg name="pressure_rate" default="25.0"/>       <!-- Hz -->
+  <arg name="real_time_factor" default="1.0"/>     <!-- simulated seconds per wall second at most -->
+  <arg name="encoding" default="bayer_bggr8"/>     <!-- or mono8 -->
+  <arg name="projector_mode" default="2"/>         <!-- 0 off, 1 on, 2 alternate -->
+  <arg name="headless" default="true"/>
+  <param name="/use_sim_time" value="true"/>
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <node pkg="nodelet" type="nodelet" name="simulator" args="load pr2_sim_bullet/simulator $(arg manager)"
+        output="screen">
+    <param name="scene" value="$(arg scene)"/>
+    <param name="camera_rate" value="$(arg camera_rate)"/>
+    <param name="pressure_rate" value="$(arg pressure_rate)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="encoding" value="$(arg encoding)"/>
+    <param name="projector_mode" value="$(arg projector_mode)"/>
+  </node>
+</launch>
