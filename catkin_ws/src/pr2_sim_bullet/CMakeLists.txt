@@ -17,6 +17,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED bullet)
 find_package(urdfdom REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(assimp REQUIRED)
 # Headless OpenGL: OSMesa on Mesa's llvmpipe (no GPU, no display).
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
@@ -36,8 +37,9 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${BULLE
 
 # ROS-free core.
 add_library(pr2_sim_bullet_core src/camera_model.cpp src/scene.cpp src/scene_generator.cpp src/world.cpp
-  src/hand.cpp src/urdf_loader.cpp src/pressure_model.cpp src/renderer.cpp src/stereo_rig.cpp)
+  src/hand.cpp src/urdf_loader.cpp src/pressure_model.cpp src/renderer.cpp src/stereo_rig.cpp src/mesh_loader.cpp)
 target_link_libraries(pr2_sim_bullet_core ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} ${OpenCV_LIBRARIES} ${OSMESA_LIBRARY}
+  assimp::assimp
   ${catkin_LIBRARIES} yaml-cpp)
 
 # ROS layer.

@@ -31,6 +31,7 @@
   <depend>bullet</depend>
   <depend>yaml-cpp</depend>
   <depend>urdfdom</depend>
+  <depend>assimp</depend>
   <depend>libopencv-dev</depend>
   <depend>libosmesa6-dev</depend>
 

@@ -37,6 +37,8 @@ constexpr int kCylinderSides = 32;
 
 /// Collision shape of one primitive (box, cylinder along z, sphere) of the given size.
 std::unique_ptr<btCollisionShape> makeShape(ShapeType shape, const Eigen::Vector3d& size);
+/// Collision shape of a mesh object: its convex hull.
+std::unique_ptr<btCollisionShape> makeMeshHull(const TriangleMesh& mesh);
 /// Principal moments of inertia of the solid primitive about its centre.
 btVector3 inertiaOf(ShapeType shape, const Eigen::Vector3d& size, double mass);
 

@@ -300,7 +300,31 @@ struct Renderer::Impl {
   int pattern_dots = -1;
   static constexpr int kPatternWidth = 512, kPatternHeight = 384;
 
+  std::map<const TriangleMesh*, std::pair<std::shared_ptr<const TriangleMesh>, Mesh>> triangle_meshes;
+
   GLint uniform(const char* name) const { return glGetUniformLocation(program, name); }
+
+  /// GPU copy of a mesh object's triangles, flat-shaded (one normal per face), uploaded once per mesh.
+  const Mesh& meshOf(const VisualPart& p) {
+    if (!p.mesh) throw std::invalid_argument("renderer: a mesh part without triangles");
+    auto it = triangle_meshes.find(p.mesh.get());
+    if (it != triangle_meshes.end()) return it->second.second;
+    std::vector<float> v;
+    std::vector<GLuint> idx;
+    const auto& verts = p.mesh->vertices;
+    for (size_t t = 0; t + 2 < p.mesh->indices.size(); t += 3) {
+      const Eigen::Vector3f& a = verts[p.mesh->indices[t]];
+      const Eigen::Vector3f& b = verts[p.mesh->indices[t + 1]];
+      const Eigen::Vector3f& c = verts[p.mesh->indices[t + 2]];
+      const Eigen::Vector3f n = (b - a).cross(c - a).normalized();
+      for (const Eigen::Vector3f* q : {&a, &b, &c}) {
+        v.insert(v.end(), {q->x(), q->y(), q->z(), n.x(), n.y(), n.z()});
+        idx.push_back(static_cast<GLuint>(idx.size()));
+      }
+    }
+    // Kept with its owner pointer so the key cannot be reused by another mesh while cached.
+    return triangle_meshes.emplace(p.mesh.get(), std::make_pair(p.mesh, upload(v, idx))).first->second.second;
+  }
 
   void draw(const std::vector<VisualPart>& parts, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection) {
     glUniformMatrix4fv(uniform("view"), 1, GL_FALSE, view.data());
@@ -326,7 +350,7 @@ struct Renderer::Impl {
       glUniform3f(uniform("colour"), static_cast<float>(p.colour.x()), static_cast<float>(p.colour.y()),
                   static_cast<float>(p.colour.z()));
       glUniform1f(uniform("seed"), static_cast<float>(p.texture_seed % 9973));
-      const Mesh& mesh = meshes.at(p.shape);
+      const Mesh& mesh = p.shape == ShapeType::kMesh ? meshOf(p) : meshes.at(p.shape);
       glBindVertexArray(mesh.vao);
       glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
     }

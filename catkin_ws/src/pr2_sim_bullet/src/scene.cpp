@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -40,17 +42,37 @@ void checkKeys(const YAML::Node& map, const std::set<std::string>& allowed, cons
   }
 }
 
-ObjectDescription parseObject(const YAML::Node& node, const std::string& where) {
+ObjectDescription parseObject(const YAML::Node& node, const std::string& where, const std::string& directory) {
   if (!node.IsMap()) throw SceneError(where + ": expected a map");
-  checkKeys(node, {"name", "shape", "size", "mass", "friction", "colour", "pose"}, where);
+  checkKeys(node, {"name", "shape", "size", "mass", "friction", "colour", "pose", "file", "scale"}, where);
   ObjectDescription o;
   if (!node["name"]) throw SceneError(where + ": missing field 'name'");
   o.name = node["name"].as<std::string>();
   const std::string at = where + " (" + o.name + ")";
   if (!node["shape"]) throw SceneError(at + ": missing field 'shape'");
   const std::string shape = node["shape"].as<std::string>();
-  if (!node["size"]) throw SceneError(at + ": missing field 'size'");
-  if (shape == "box") {
+  if (shape == "mesh") {
+    // size comes from the mesh; file is relative to the scene file.
+    if (!node["file"]) throw SceneError(at + ": missing field 'file' (an OBJ, STL or DAE mesh)");
+    const std::string file = node["file"].as<std::string>();
+    o.mesh_path = !file.empty() && file[0] == '/' ? file : directory + file;
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+    if (node["scale"]) {
+      scale = node["scale"].IsSequence() ? vector3(node["scale"], at + ".scale")
+                                         : Eigen::Vector3d::Constant(number(node["scale"], at + ".scale"));
+      if (!(scale.array() > 0).all()) throw SceneError(at + ".scale: must be positive");
+    }
+    o.shape = ShapeType::kMesh;
+    o.mesh = loadMeshFile(o.mesh_path, scale, at + ".file");
+    Eigen::AlignedBox3f box;
+    for (const Eigen::Vector3f& v : o.mesh->vertices) box.extend(v);
+    o.size = box.sizes().cast<double>();
+    if (!(o.size.minCoeff() > 0)) throw SceneError(at + ".file: the mesh is flat (no volume to collide with)");
+  } else if (!node["size"]) {
+    throw SceneError(at + ": missing field 'size'");
+  } else if (node["file"] || node["scale"]) {
+    throw SceneError(at + ": 'file' and 'scale' belong to mesh objects");
+  } else if (shape == "box") {
     o.shape = ShapeType::kBox;
     const YAML::Node s = node["size"];
     if (!s.IsSequence() || s.size() != 3) throw SceneError(at + ".size: a box needs [x, y, z]");
@@ -70,7 +92,7 @@ ObjectDescription parseObject(const YAML::Node& node, const std::string& where) 
     if (!s.IsMap() || !s["diameter"]) throw SceneError(at + ".size: a sphere needs {diameter}");
     o.size.setConstant(positive(s["diameter"], at + ".size.diameter"));
   } else {
-    throw SceneError(at + ".shape: unknown shape '" + shape + "' (box, cylinder, sphere)");
+    throw SceneError(at + ".shape: unknown shape '" + shape + "' (box, cylinder, sphere, mesh)");
   }
   if (node["mass"]) o.mass = positive(node["mass"], at + ".mass");
   if (node["friction"]) {
@@ -132,7 +154,9 @@ SceneDescription parseScene(const std::string& text, const std::string& source) 
     if (objects && !objects.IsSequence()) throw SceneError(source + ": objects: expected a list");
     std::set<std::string> names;
     for (size_t i = 0; objects && i < objects.size(); ++i) {
-      ObjectDescription o = parseObject(objects[i], source + ": objects[" + std::to_string(i) + "]");
+      const size_t slash = source.rfind('/');
+      const std::string directory = slash == std::string::npos ? std::string() : source.substr(0, slash + 1);
+      ObjectDescription o = parseObject(objects[i], source + ": objects[" + std::to_string(i) + "]", directory);
       if (!names.insert(o.name).second) {
         throw SceneError(source + ": objects[" + std::to_string(i) + "] (" + o.name + "): duplicate name");
       }

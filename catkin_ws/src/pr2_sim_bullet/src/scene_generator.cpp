@@ -22,7 +22,8 @@ ObjectDescription make(const std::string& name, ShapeType shape, Eigen::Vector3d
 
 /// Radius of the object's footprint when upright (bounding circle in the table plane).
 double footprintRadius(const ObjectDescription& o) {
-  return o.shape == ShapeType::kBox ? 0.5 * std::hypot(o.size.x(), o.size.y()) : 0.5 * o.size.x();
+  return o.shape == ShapeType::kBox || o.shape == ShapeType::kMesh ? 0.5 * std::hypot(o.size.x(), o.size.y())
+                                                                   : 0.5 * o.size.x();
 }
 
 /// Draws the objects of a scene from the library (with repetition), named uniquely.

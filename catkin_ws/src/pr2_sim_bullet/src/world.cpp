@@ -12,6 +12,27 @@
 
 namespace pr2_sim_bullet {
 
+namespace {
+/// Vertices of a convex polyhedron whose face planes are moved outward by @p offset (negative: inward), each
+/// rebuilt from the planes that meet there (least squares; exact where three or more meet).
+std::vector<btVector3> offsetVertices(const btConvexPolyhedron& poly, double offset) {
+  std::vector<btVector3> out(poly.m_vertices.size());
+  for (int v = 0; v < poly.m_vertices.size(); ++v) {
+    Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+    for (int f = 0; f < poly.m_faces.size(); ++f) {
+      const btFace& face = poly.m_faces[f];
+      if (face.m_indices.findLinearSearch(v) == face.m_indices.size()) continue;
+      const Eigen::Vector3d n(face.m_plane[0], face.m_plane[1], face.m_plane[2]);
+      ata += n * n.transpose();
+      atb += n * (-face.m_plane[3] + offset);
+    }
+    out[v] = toBullet(Eigen::Vector3d(ata.ldlt().solve(atb)));
+  }
+  return out;
+}
+}  // namespace
+
 btVector3 inertiaOf(ShapeType shape, const Eigen::Vector3d& size, double mass) {
   const double x = size.x(), y = size.y(), z = size.z();
   switch (shape) {
@@ -23,6 +44,8 @@ btVector3 inertiaOf(ShapeType shape, const Eigen::Vector3d& size, double mass) {
     }
     case ShapeType::kSphere:
       return btVector3(1, 1, 1) * (0.1 * mass * x * x);  // 2/5 m r^2
+    case ShapeType::kMesh:  // the solid bounding box: a fair estimate without the mesh's mass distribution
+      return inertiaOf(ShapeType::kBox, size, mass);
   }
   throw std::logic_error("unknown shape");
 }
@@ -51,8 +74,27 @@ std::unique_ptr<btCollisionShape> makeShape(ShapeType shape, const Eigen::Vector
     }
     case ShapeType::kSphere:
       return std::make_unique<btSphereShape>(0.5 * size.x());
+    case ShapeType::kMesh:
+      break;
   }
-  throw std::logic_error("unknown shape");
+  throw std::logic_error("makeShape: meshes need their triangles (makeMeshHull)");
+}
+
+std::unique_ptr<btCollisionShape> makeMeshHull(const TriangleMesh& mesh) {
+  // The convex hull of the vertices, shrunk by the margin that Bullet adds back, so that the collision surface is
+  // the hull's own faces (edges rounded by the 1 mm margin).
+  const double margin = 0.001;
+  btConvexHullShape full;
+  for (const Eigen::Vector3f& v : mesh.vertices) full.addPoint(btVector3(v.x(), v.y(), v.z()), false);
+  full.recalcLocalAabb();
+  full.optimizeConvexHull();
+  full.initializePolyhedralFeatures();
+  auto hull = std::make_unique<btConvexHullShape>();
+  hull->setMargin(margin);
+  for (const btVector3& p : offsetVertices(*full.getConvexPolyhedron(), -margin)) hull->addPoint(p, false);
+  hull->recalcLocalAabb();
+  hull->initializePolyhedralFeatures();
+  return hull;
 }
 
 namespace {
@@ -95,20 +137,7 @@ void appendSurface(const btCollisionShape* shape, const btTransform& at, btTrian
     const auto* hull = static_cast<const btConvexHullShape*>(shape);
     const btConvexPolyhedron* poly = hull->getConvexPolyhedron();
     if (!poly) return;
-    const double m = hull->getMargin();
-    std::vector<btVector3> grown(poly->m_vertices.size());
-    for (int v = 0; v < poly->m_vertices.size(); ++v) {
-      Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d atb = Eigen::Vector3d::Zero();
-      for (int f = 0; f < poly->m_faces.size(); ++f) {
-        const btFace& face = poly->m_faces[f];
-        if (face.m_indices.findLinearSearch(v) == face.m_indices.size()) continue;
-        const Eigen::Vector3d n(face.m_plane[0], face.m_plane[1], face.m_plane[2]);
-        ata += n * n.transpose();
-        atb += n * (-face.m_plane[3] + m);
-      }
-      grown[v] = toBullet(Eigen::Vector3d(ata.ldlt().solve(atb)));
-    }
+    const std::vector<btVector3> grown = offsetVertices(*poly, hull->getMargin());
     for (int f = 0; f < poly->m_faces.size(); ++f) {
       const auto& idx = poly->m_faces[f].m_indices;
       for (int k = 1; k + 1 < idx.size(); ++k) tri(grown[idx[0]], grown[idx[k]], grown[idx[k + 1]]);
@@ -266,8 +295,10 @@ void World::load(const SceneDescription& scene) {
   next->add(std::make_unique<btBoxShape>(btVector3(0.5 * t.size.x(), 0.5 * t.size.y(), 0.5 * params_.table_thickness)),
             0.0, t.friction, table_pose, "table");
   for (const ObjectDescription& o : scene.objects) {
+    std::unique_ptr<btCollisionShape> shape =
+        o.shape == ShapeType::kMesh ? makeMeshHull(*o.mesh) : makeShape(o.shape, o.size);
     next->objects[o.name] =
-        next->add(makeShape(o.shape, o.size), o.mass, o.friction, o.pose, o.name, inertiaOf(o.shape, o.size, o.mass));
+        next->add(std::move(shape), o.mass, o.friction, o.pose, o.name, inertiaOf(o.shape, o.size, o.mass));
   }
   if (gripper_) {
     next->hand = std::make_unique<Hand>(next->world, next->body_names, *gripper_, hand_params_, gripper_home_,
@@ -330,6 +361,8 @@ std::vector<VisualPart> World::visuals() const {
     v.size = o.size;
     v.pose = objectPose(o.name);
     v.colour = o.colour;
+    v.mesh = o.mesh;
+    if (o.shape == ShapeType::kMesh) v.size = Eigen::Vector3d::Ones();  // the triangles are in metres already
     v.texture_seed = seed++;
     out.push_back(v);
   }

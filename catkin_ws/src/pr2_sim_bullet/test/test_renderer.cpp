@@ -103,6 +103,31 @@ TEST(Renderer, DepthEqualsBulletRayCasts) {
   RecordProperty("worst_depth_error_um", static_cast<int>(worst * 1e6));
 }
 
+TEST(Renderer, MeshObjectsRenderAndCollideAsTheirHull) {
+  World world;
+  world.load(loadSceneFile(std::string(SCENES_DIR) + "/wedge_mesh.yaml"));
+  // Settled on the table: the wedge's bottom face rests on it.
+  EXPECT_NEAR(world.objectPose("wedge").translation().z(), 0.77, 0.002);
+  Renderer renderer;
+  const CameraModel camera = CameraModel::wge100Gripper();
+  const Eigen::Isometry3d optical = lookAt({0.35, -0.08, 0.95}, {0.55, -0.08, 0.77});
+  const RenderOutput out = renderer.render(camera, optical, world.visuals());
+  int on_wedge = 0;
+  for (int v = 4; v < 476; v += 4) {
+    for (int u = 4; u < 636; u += 4) {
+      const float d = out.depth.at<float>(v, u);
+      if (!(d >= 0.1f && d <= 0.6f) || nearEdge(out.depth, u, v, 0.0003f)) continue;
+      Eigen::Vector3d hit;
+      const Eigen::Vector3d dir = pixelRay(camera, optical, u, v);
+      ASSERT_TRUE(world.rayCast(optical.translation(), optical.translation() + 2.0 * dir, hit));
+      const double z = (optical.inverse() * hit).z();
+      EXPECT_NEAR(z, d, 0.0005) << "pixel " << u << ", " << v;
+      on_wedge += hit.z() > 0.755;
+    }
+  }
+  EXPECT_GT(on_wedge, 200) << "the wedge should fill part of the view";
+}
+
 TEST(Renderer, ProjectorDotsOnlyWhereTheProjectorSeesTheSurface) {
   World world;
   // A tall box between the projector and the table casts a projector shadow that the camera (5 cm beside it) sees.

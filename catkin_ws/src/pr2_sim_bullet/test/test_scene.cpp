@@ -147,3 +147,26 @@ TEST(World, LibraryScenesLoadAndSettleOnTheTable) {
   closedir(d);
   EXPECT_GE(count, 5);
 }
+
+TEST(Scene, MeshObjectsAndTheirErrors) {
+  const SceneDescription s = loadSceneFile(std::string(SCENES_DIR) + "/wedge_mesh.yaml");
+  ASSERT_EQ(s.objects[0].shape, ShapeType::kMesh);
+  EXPECT_NEAR(s.objects[0].size.x(), 0.08, 1e-6);
+  EXPECT_NEAR(s.objects[0].size.z(), 0.04, 1e-6);
+  EXPECT_EQ(s.objects[0].mesh->indices.size(), 8u * 3u);
+  const std::string missing = errorOf(R"(
+objects:
+  - {name: cup, shape: mesh, file: /nonexistent/cup.stl, pose: {xyz: [0, 0, 1]}}
+)");
+  EXPECT_NE(missing.find("objects[0] (cup).file: cannot read mesh '/nonexistent/cup.stl'"), std::string::npos)
+      << missing;
+  EXPECT_NE(errorOf("objects:\n  - {name: cup, shape: mesh, pose: {xyz: [0, 0, 1]}}\n").find("missing field 'file'"),
+            std::string::npos);
+  const std::string empty = std::string(SCENES_DIR) + "/../test/data/empty.obj";
+  EXPECT_NE(
+      errorOf("objects:\n  - {name: e, shape: mesh, file: " + empty + ", pose: {xyz: [0, 0, 1]}}\n").find("(e).file"),
+      std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {name: b, shape: box, size: [1, 1, 1], scale: 2, pose: {xyz: [0, 0, 1]}}\n")
+                .find("belong to mesh objects"),
+            std::string::npos);
+}

@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,15 +20,29 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Primitive shapes; meshes and URDF objects are later work of the simulator issue.
-enum class ShapeType { kBox, kCylinder, kSphere };
+/// Shapes of scene objects and links. Meshes collide as their convex hull.
+enum class ShapeType { kBox, kCylinder, kSphere, kMesh };
+
+/// A triangle mesh in an object's frame (m), as read from a mesh file and scaled.
+struct TriangleMesh {
+  std::vector<Eigen::Vector3f> vertices;
+  std::vector<uint32_t> indices;  ///< three per triangle
+};
+
+/// Reads every mesh of an OBJ, STL or DAE file (through assimp, node transforms applied), scaled per axis.
+/// Throws SceneError naming @p where when the file is missing, unreadable or holds no triangles.
+std::shared_ptr<const TriangleMesh> loadMeshFile(const std::string& path, const Eigen::Vector3d& scale,
+                                                 const std::string& where);
 
 /// One object of a scene.
 struct ObjectDescription {
   std::string name;
   ShapeType shape = ShapeType::kBox;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: x y z extents; cylinder: diameter, diameter, height
-                                                   ///< (axis z); sphere: diameter (all three), m
+                                                   ///< (axis z); sphere: diameter (all three); mesh: the extents of
+                                                   ///< its bounding box, m
+  std::shared_ptr<const TriangleMesh> mesh;        ///< kMesh only: the surface, in the object frame
+  std::string mesh_path;                           ///< kMesh only: the file it came from
   double mass = 0.1;                               ///< kg, > 0
   /// Friction factor. Bullet multiplies the two bodies' factors; the table's 1.0 makes this the coefficient
   /// against the table, and the fingertip pads' 1.0 the coefficient against the pads.

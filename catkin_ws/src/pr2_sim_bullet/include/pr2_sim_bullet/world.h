@@ -34,6 +34,7 @@ struct VisualPart {
   Eigen::Vector3d colour = Eigen::Vector3d(0.7, 0.7, 0.7);
   /// Seed of the surface texture (a fixed pattern on the object, moving with it); 0 draws the plain colour.
   uint32_t texture_seed = 1;
+  std::shared_ptr<const TriangleMesh> mesh;  ///< kMesh: the triangles (drawn scaled by size, normally 1)
 };
 
 /// The hand on a compliant arm: the palm is pulled to its commanded pose by a force- and torque-limited spring,
