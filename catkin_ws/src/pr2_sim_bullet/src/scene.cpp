@@ -1,5 +1,7 @@
 #include "pr2_sim_bullet/scene.h"
 
+#include "pr2_sim_bullet/urdf_loader.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
@@ -51,7 +53,32 @@ ObjectDescription parseObject(const YAML::Node& node, const std::string& where, 
   const std::string at = where + " (" + o.name + ")";
   if (!node["shape"]) throw SceneError(at + ": missing field 'shape'");
   const std::string shape = node["shape"].as<std::string>();
-  if (shape == "mesh") {
+  if (shape == "urdf") {
+    // An object given as a URDF file: its first link's geometry, mass and colour (overridable below).
+    if (!node["file"]) throw SceneError(at + ": missing field 'file' (a URDF file)");
+    if (node["size"] || node["scale"]) throw SceneError(at + ": a URDF object takes its geometry from the file");
+    const std::string file = node["file"].as<std::string>();
+    o.urdf_path = !file.empty() && file[0] == '/' ? file : directory + file;
+    LinkDescription link;
+    try {
+      link = loadObjectUrdf(o.urdf_path);
+    } catch (const SceneError& e) {
+      throw SceneError(at + ".file: " + e.what());
+    }
+    o.shape = ShapeType::kBox;  // the bounding box stands for the object where one shape is needed
+    o.collision_parts = link.collision;
+    o.visual_parts = link.visual;
+    o.mass = link.mass;
+    o.colour = link.colour;
+    Eigen::AlignedBox3d box;
+    for (const ShapePart& part : link.collision) {
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
+        box.extend(part.origin * corner.cwiseProduct(part.size));
+      }
+    }
+    o.size = box.sizes();
+  } else if (shape == "mesh") {
     // size comes from the mesh; file is relative to the scene file.
     if (!node["file"]) throw SceneError(at + ": missing field 'file' (an OBJ, STL or DAE mesh)");
     const std::string file = node["file"].as<std::string>();
@@ -71,7 +98,7 @@ ObjectDescription parseObject(const YAML::Node& node, const std::string& where, 
   } else if (!node["size"]) {
     throw SceneError(at + ": missing field 'size'");
   } else if (node["file"] || node["scale"]) {
-    throw SceneError(at + ": 'file' and 'scale' belong to mesh objects");
+    throw SceneError(at + ": 'file' and 'scale' belong to mesh and urdf objects");
   } else if (shape == "box") {
     o.shape = ShapeType::kBox;
     const YAML::Node s = node["size"];
@@ -92,7 +119,7 @@ ObjectDescription parseObject(const YAML::Node& node, const std::string& where, 
     if (!s.IsMap() || !s["diameter"]) throw SceneError(at + ".size: a sphere needs {diameter}");
     o.size.setConstant(positive(s["diameter"], at + ".size.diameter"));
   } else {
-    throw SceneError(at + ".shape: unknown shape '" + shape + "' (box, cylinder, sphere, mesh)");
+    throw SceneError(at + ".shape: unknown shape '" + shape + "' (box, cylinder, sphere, mesh, urdf)");
   }
   if (node["mass"]) o.mass = positive(node["mass"], at + ".mass");
   if (node["friction"]) {

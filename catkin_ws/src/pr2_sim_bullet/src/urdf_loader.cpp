@@ -2,6 +2,8 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -26,8 +28,9 @@ Eigen::Isometry3d toEigen(const urdf::Pose& p) {
   return t;
 }
 
+/// @p mesh_directory: where relative mesh file names are resolved; empty refuses meshes (the gripper).
 ShapePart toPart(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, const std::string& source,
-                 const std::string& where) {
+                 const std::string& where, const std::string* mesh_directory) {
   if (!g) fail(source, where, "missing geometry");
   ShapePart part;
   try {
@@ -54,24 +57,42 @@ ShapePart toPart(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin, con
       part.size = Eigen::Vector3d::Constant(2 * s.radius);
       break;
     }
+    case urdf::Geometry::MESH: {
+      if (!mesh_directory) fail(source, where, "the gripper's links must be boxes, cylinders or spheres");
+      const auto& m = static_cast<const urdf::Mesh&>(*g);
+      std::string file = m.filename;
+      if (file.rfind("file://", 0) == 0) file = file.substr(7);
+      if (file.rfind("package://", 0) == 0) {
+        fail(source, where, "package:// mesh URIs need ROS; give a path relative to the URDF file");
+      }
+      if (file.empty() || file[0] != '/') file = *mesh_directory + file;
+      part.shape = ShapeType::kMesh;
+      part.mesh = loadMeshFile(file, Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z), source + ": " + where);
+      Eigen::AlignedBox3f box;
+      for (const Eigen::Vector3f& v : part.mesh->vertices) box.extend(v);
+      part.size = box.sizes().cast<double>();
+      return part;
+    }
     default:
-      fail(source, where, "only box, cylinder and sphere geometry is supported here (meshes: use a mesh object)");
+      fail(source, where, "unsupported geometry");
   }
   if (!part.size.allFinite() || part.size.minCoeff() <= 0) fail(source, where + ".size", "must be finite and positive");
   return part;
 }
 
-LinkDescription toLink(const urdf::Link& link, const std::string& source) {
+LinkDescription toLink(const urdf::Link& link, const std::string& source, const std::string* mesh_directory) {
   LinkDescription out;
   out.name = link.name;
   const std::string where = "link " + link.name;
   for (size_t i = 0; i < link.collision_array.size(); ++i) {
     const auto& c = link.collision_array[i];
-    out.collision.push_back(toPart(c->geometry, c->origin, source, where + ".collision[" + std::to_string(i) + "]"));
+    out.collision.push_back(
+        toPart(c->geometry, c->origin, source, where + ".collision[" + std::to_string(i) + "]", mesh_directory));
   }
   for (size_t i = 0; i < link.visual_array.size(); ++i) {
     const auto& v = link.visual_array[i];
-    out.visual.push_back(toPart(v->geometry, v->origin, source, where + ".visual[" + std::to_string(i) + "]"));
+    out.visual.push_back(
+        toPart(v->geometry, v->origin, source, where + ".visual[" + std::to_string(i) + "]", mesh_directory));
     if (i == 0 && v->material) {
       const urdf::Color& c = v->material->color;
       out.colour = Eigen::Vector3d(c.r, c.g, c.b);
@@ -111,7 +132,7 @@ GripperDescription parseGripperUrdf(const std::string& xml, const std::string& s
   GripperDescription out;
   out.source = source;
   const urdf::LinkConstSharedPtr root = model->getRoot();
-  out.palm = toLink(*root, source);
+  out.palm = toLink(*root, source, nullptr);
   std::vector<FingerDescription> fingers;
   for (const urdf::JointSharedPtr& j : root->child_joints) {
     const std::string where = "joint " + j->name;
@@ -151,7 +172,7 @@ GripperDescription parseGripperUrdf(const std::string& xml, const std::string& s
     const urdf::LinkConstSharedPtr child = model->getLink(j->child_link_name);
     if (!child) fail(source, where + ".child", "link " + j->child_link_name + " does not exist");
     if (!child->child_joints.empty()) fail(source, "link " + child->name, "a fingertip link must be a leaf");
-    f.link = toLink(*child, source);
+    f.link = toLink(*child, source, nullptr);
     fingers.push_back(f);
   }
   if (fingers.size() != 2) {
@@ -171,7 +192,9 @@ GripperDescription loadGripperUrdf(const std::string& path) { return parseGrippe
 
 LinkDescription loadObjectUrdf(const std::string& path) {
   const urdf::ModelInterfaceSharedPtr model = parse(readFile(path), path);
-  return toLink(*model->getRoot(), path);
+  const size_t slash = path.rfind('/');
+  const std::string directory = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+  return toLink(*model->getRoot(), path, &directory);
 }
 
 }  // namespace pr2_sim_bullet

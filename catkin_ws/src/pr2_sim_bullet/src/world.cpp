@@ -295,6 +295,19 @@ void World::load(const SceneDescription& scene) {
   next->add(std::make_unique<btBoxShape>(btVector3(0.5 * t.size.x(), 0.5 * t.size.y(), 0.5 * params_.table_thickness)),
             0.0, t.friction, table_pose, "table");
   for (const ObjectDescription& o : scene.objects) {
+    if (!o.collision_parts.empty()) {
+      // A URDF object: a compound of its collision parts; inertia of the compound's bounding box.
+      auto compound = std::make_unique<btCompoundShape>();
+      for (const ShapePart& part : o.collision_parts) {
+        next->shapes.push_back(part.shape == ShapeType::kMesh ? makeMeshHull(*part.mesh)
+                                                              : makeShape(part.shape, part.size));
+        compound->addChildShape(toBullet(part.origin), next->shapes.back().get());
+      }
+      btVector3 inertia;
+      compound->calculateLocalInertia(o.mass, inertia);
+      next->objects[o.name] = next->add(std::move(compound), o.mass, o.friction, o.pose, o.name, inertia);
+      continue;
+    }
     std::unique_ptr<btCollisionShape> shape =
         o.shape == ShapeType::kMesh ? makeMeshHull(*o.mesh) : makeShape(o.shape, o.size);
     next->objects[o.name] =
@@ -356,6 +369,21 @@ std::vector<VisualPart> World::visuals() const {
   out.push_back(table);
   uint32_t seed = 1;
   for (const ObjectDescription& o : impl_->scene.objects) {
+    if (!o.visual_parts.empty()) {
+      const Eigen::Isometry3d pose = objectPose(o.name);
+      for (const ShapePart& part : o.visual_parts) {
+        VisualPart v;
+        v.shape = part.shape;
+        v.size = part.shape == ShapeType::kMesh ? Eigen::Vector3d::Ones() : part.size;
+        v.pose = pose * part.origin;
+        v.colour = o.colour;
+        v.mesh = part.mesh;
+        v.texture_seed = seed;
+        out.push_back(v);
+      }
+      ++seed;
+      continue;
+    }
     VisualPart v;
     v.shape = o.shape;
     v.size = o.size;

@@ -167,6 +167,26 @@ objects:
       errorOf("objects:\n  - {name: e, shape: mesh, file: " + empty + ", pose: {xyz: [0, 0, 1]}}\n").find("(e).file"),
       std::string::npos);
   EXPECT_NE(errorOf("objects:\n  - {name: b, shape: box, size: [1, 1, 1], scale: 2, pose: {xyz: [0, 0, 1]}}\n")
-                .find("belong to mesh objects"),
+                .find("belong to mesh and urdf objects"),
             std::string::npos);
+}
+
+TEST(Scene, UrdfObjectsTakeTheFirstLink) {
+  const SceneDescription s = loadSceneFile(std::string(SCENES_DIR) + "/urdf_object.yaml");
+  const ObjectDescription& mug = s.objects[0];
+  EXPECT_EQ(mug.collision_parts.size(), 2u);
+  EXPECT_EQ(mug.visual_parts.size(), 2u);
+  EXPECT_DOUBLE_EQ(mug.mass, 0.25);
+  EXPECT_NEAR(mug.colour.z(), 0.8, 1e-6);  // urdfdom keeps colours as float
+  EXPECT_NEAR(mug.size.x(), 0.104, 1e-6);  // body plus handle
+  EXPECT_NEAR(mug.size.z(), 0.095, 1e-6);
+  World world;
+  world.load(s);
+  world.step(240);
+  EXPECT_NEAR(world.objectPose("mug").translation().z(), 0.7975, 0.002) << "standing on the table";
+  const std::string bare = std::string(SCENES_DIR) + "/../test/data/no_geometry.urdf";
+  const std::string e =
+      errorOf("objects:\n  - {name: ghost, shape: urdf, file: " + bare + ", pose: {xyz: [0, 0, 1]}}\n");
+  EXPECT_NE(e.find("objects[0] (ghost).file"), std::string::npos) << e;
+  EXPECT_NE(e.find("has no collision geometry"), std::string::npos) << e;
 }

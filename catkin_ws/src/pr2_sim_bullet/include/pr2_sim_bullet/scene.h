@@ -34,6 +34,14 @@ struct TriangleMesh {
 std::shared_ptr<const TriangleMesh> loadMeshFile(const std::string& path, const Eigen::Vector3d& scale,
                                                  const std::string& where);
 
+/// One primitive or mesh of an object's or a link's geometry.
+struct ShapePart {
+  ShapeType shape = ShapeType::kBox;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();            ///< as ObjectDescription::size
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< link_from_part
+  std::shared_ptr<const TriangleMesh> mesh;                  ///< kMesh only
+};
+
 /// One object of a scene.
 struct ObjectDescription {
   std::string name;
@@ -43,7 +51,11 @@ struct ObjectDescription {
                                                    ///< its bounding box, m
   std::shared_ptr<const TriangleMesh> mesh;        ///< kMesh only: the surface, in the object frame
   std::string mesh_path;                           ///< kMesh only: the file it came from
-  double mass = 0.1;                               ///< kg, > 0
+  /// Objects given as URDF files: the link's collision and visual parts (then shape, size and mesh describe only
+  /// their bounding box, for placing the object).
+  std::vector<ShapePart> collision_parts, visual_parts;
+  std::string urdf_path;
+  double mass = 0.1;  ///< kg, > 0
   /// Friction factor. Bullet multiplies the two bodies' factors; the table's 1.0 makes this the coefficient
   /// against the table, and the fingertip pads' 1.0 the coefficient against the pads.
   double friction = 0.6;

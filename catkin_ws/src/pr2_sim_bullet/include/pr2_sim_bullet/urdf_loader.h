@@ -15,13 +15,6 @@
 
 namespace pr2_sim_bullet {
 
-/// One primitive of a link's collision or visual geometry.
-struct ShapePart {
-  ShapeType shape = ShapeType::kBox;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();            ///< as ObjectDescription::size
-  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< link_from_part
-};
-
 /// A rigid link: geometry, colour and inertia (URDF's link element).
 struct LinkDescription {
   std::string name;
@@ -63,7 +56,9 @@ GripperDescription loadGripperUrdf(const std::string& path);
 GripperDescription parseGripperUrdf(const std::string& xml, const std::string& source);
 
 /// The first link of an object URDF (its visual, collision and inertial elements), for scene objects given as
-/// URDF files. Throws SceneError when the link has no collision geometry or no positive mass.
+/// URDF files; mesh geometry is read from files relative to the URDF (package:// URIs need ROS and are refused).
+/// Throws SceneError naming the file, the link and the field when the link has no collision geometry, no positive
+/// mass, or a mesh that cannot be read.
 LinkDescription loadObjectUrdf(const std::string& path);
 
 }  // namespace pr2_sim_bullet
