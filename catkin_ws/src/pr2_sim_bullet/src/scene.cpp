@@ -46,7 +46,7 @@ void checkKeys(const YAML::Node& map, const std::set<std::string>& allowed, cons
 
 ObjectDescription parseObject(const YAML::Node& node, const std::string& where, const std::string& directory) {
   if (!node.IsMap()) throw SceneError(where + ": expected a map");
-  checkKeys(node, {"name", "shape", "size", "mass", "friction", "colour", "pose", "file", "scale"}, where);
+  checkKeys(node, {"name", "shape", "size", "mass", "friction", "colour", "pose", "file", "scale", "collision"}, where);
   ObjectDescription o;
   if (!node["name"]) throw SceneError(where + ": missing field 'name'");
   o.name = node["name"].as<std::string>();
@@ -90,6 +90,13 @@ ObjectDescription parseObject(const YAML::Node& node, const std::string& where, 
       if (!(scale.array() > 0).all()) throw SceneError(at + ".scale: must be positive");
     }
     o.shape = ShapeType::kMesh;
+    if (node["collision"]) {
+      const std::string c = node["collision"].as<std::string>();
+      if (c != "hull" && c != "decomposition") {
+        throw SceneError(at + ".collision: '" + c + "' is neither hull nor decomposition");
+      }
+      o.decompose = c == "decomposition";
+    }
     o.mesh = loadMeshFile(o.mesh_path, scale, at + ".file");
     Eigen::AlignedBox3f box;
     for (const Eigen::Vector3f& v : o.mesh->vertices) box.extend(v);
@@ -97,8 +104,8 @@ ObjectDescription parseObject(const YAML::Node& node, const std::string& where, 
     if (!(o.size.minCoeff() > 0)) throw SceneError(at + ".file: the mesh is flat (no volume to collide with)");
   } else if (!node["size"]) {
     throw SceneError(at + ": missing field 'size'");
-  } else if (node["file"] || node["scale"]) {
-    throw SceneError(at + ": 'file' and 'scale' belong to mesh and urdf objects");
+  } else if (node["file"] || node["scale"] || node["collision"]) {
+    throw SceneError(at + ": 'file', 'scale' and 'collision' belong to mesh and urdf objects");
   } else if (shape == "box") {
     o.shape = ShapeType::kBox;
     const YAML::Node s = node["size"];

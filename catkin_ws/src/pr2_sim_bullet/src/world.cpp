@@ -4,6 +4,7 @@
 #include "hand.h"
 
 #include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
+#include <HACD/hacdHACD.h>
 
 #include <cmath>
 #include <initializer_list>
@@ -80,21 +81,70 @@ std::unique_ptr<btCollisionShape> makeShape(ShapeType shape, const Eigen::Vector
   throw std::logic_error("makeShape: meshes need their triangles (makeMeshHull)");
 }
 
-std::unique_ptr<btCollisionShape> makeMeshHull(const TriangleMesh& mesh) {
-  // The convex hull of the vertices, shrunk by the margin that Bullet adds back, so that the collision surface is
-  // the hull's own faces (edges rounded by the 1 mm margin).
+namespace {
+
+/// Convex hull of @p points as a collision shape whose surface is the hull itself (see makeMeshHull).
+std::unique_ptr<btConvexHullShape> hullOf(const std::vector<btVector3>& points) {
   const double margin = 0.001;
   btConvexHullShape full;
-  for (const Eigen::Vector3f& v : mesh.vertices) full.addPoint(btVector3(v.x(), v.y(), v.z()), false);
+  for (const btVector3& p : points) full.addPoint(p, false);
   full.recalcLocalAabb();
   full.optimizeConvexHull();
   full.initializePolyhedralFeatures();
   auto hull = std::make_unique<btConvexHullShape>();
   hull->setMargin(margin);
+  if (!full.getConvexPolyhedron()) return hull;
   for (const btVector3& p : offsetVertices(*full.getConvexPolyhedron(), -margin)) hull->addPoint(p, false);
   hull->recalcLocalAabb();
   hull->initializePolyhedralFeatures();
   return hull;
+}
+
+std::unique_ptr<btCollisionShape> makeMeshDecomposition(const TriangleMesh& mesh,
+                                                        std::vector<std::unique_ptr<btCollisionShape>>& parts) {
+  // Bullet's HACD (hierarchical approximate convex decomposition): a compound of convex pieces, so that a mug's
+  // inside or a channel stays open where one hull would close it. HACD works in the units it is given: millimetres
+  // keep its concavity threshold meaningful.
+  std::vector<HACD::Vec3<HACD::Real>> points;
+  std::vector<HACD::Vec3<long>> triangles;
+  for (const Eigen::Vector3f& v : mesh.vertices) points.emplace_back(v.x() * 1000.0, v.y() * 1000.0, v.z() * 1000.0);
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    triangles.emplace_back(mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]);
+  }
+  HACD::HACD hacd;
+  hacd.SetPoints(points.data());
+  hacd.SetNPoints(points.size());
+  hacd.SetTriangles(triangles.data());
+  hacd.SetNTriangles(triangles.size());
+  hacd.SetCompacityWeight(0.1);
+  hacd.SetVolumeWeight(0.0);
+  hacd.SetNClusters(1);
+  hacd.SetNVerticesPerCH(64);
+  hacd.SetConcavity(1.0);  // mm of allowed concavity per piece
+  hacd.SetAddExtraDistPoints(true);
+  hacd.SetAddFacesPoints(true);
+  auto compound = std::make_unique<btCompoundShape>();
+  if (!hacd.Compute()) return compound;
+  for (size_t c = 0; c < hacd.GetNClusters(); ++c) {
+    std::vector<HACD::Vec3<HACD::Real>> ch(hacd.GetNPointsCH(c));
+    std::vector<HACD::Vec3<long>> tris(hacd.GetNTrianglesCH(c));
+    hacd.GetCH(c, ch.data(), tris.data());
+    std::vector<btVector3> piece;
+    for (const auto& p : ch) piece.emplace_back(p.X() / 1000.0, p.Y() / 1000.0, p.Z() / 1000.0);
+    parts.push_back(hullOf(piece));
+    compound->addChildShape(btTransform::getIdentity(), parts.back().get());
+  }
+  return compound;
+}
+
+}  // namespace
+
+std::unique_ptr<btCollisionShape> makeMeshHull(const TriangleMesh& mesh) {
+  // The convex hull of the vertices, shrunk by the margin that Bullet adds back, so that the collision surface is
+  // the hull's own faces (edges rounded by the 1 mm margin).
+  std::vector<btVector3> points;
+  for (const Eigen::Vector3f& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
+  return hullOf(points);
 }
 
 namespace {
@@ -308,8 +358,16 @@ void World::load(const SceneDescription& scene) {
       next->objects[o.name] = next->add(std::move(compound), o.mass, o.friction, o.pose, o.name, inertia);
       continue;
     }
-    std::unique_ptr<btCollisionShape> shape =
-        o.shape == ShapeType::kMesh ? makeMeshHull(*o.mesh) : makeShape(o.shape, o.size);
+    std::unique_ptr<btCollisionShape> shape;
+    if (o.shape == ShapeType::kMesh && o.decompose) {
+      shape = makeMeshDecomposition(*o.mesh, next->shapes);
+      if (static_cast<btCompoundShape*>(shape.get())->getNumChildShapes() == 0) {
+        throw SceneError(scene.source + ": objects " + o.name + ".collision: the convex decomposition of '" +
+                         o.mesh_path + "' failed");
+      }
+    } else {
+      shape = o.shape == ShapeType::kMesh ? makeMeshHull(*o.mesh) : makeShape(o.shape, o.size);
+    }
     next->objects[o.name] =
         next->add(std::move(shape), o.mass, o.friction, o.pose, o.name, inertiaOf(o.shape, o.size, o.mass));
   }

@@ -190,3 +190,32 @@ TEST(Scene, UrdfObjectsTakeTheFirstLink) {
   EXPECT_NE(e.find("objects[0] (ghost).file"), std::string::npos) << e;
   EXPECT_NE(e.find("has no collision geometry"), std::string::npos) << e;
 }
+
+TEST(Scene, ConvexDecompositionKeepsAGrooveOpen) {
+  // A ball dropped over the groove of a U channel: one hull closes the groove (the ball stays on top), the convex
+  // decomposition keeps it open (the ball drops in).
+  auto ballHeight = [](const std::string& collision) {
+    const std::string mesh = std::string(SCENES_DIR) + "/../test/data/u_channel.obj";
+    const std::string text =
+        "table: {height: 0.75, centre: [0.5, 0.0], size: [1.0, 0.6]}\nobjects:\n"
+        "  - {name: u, shape: mesh, file: " +
+        mesh + ", collision: " + collision +
+        ", mass: 1.0, pose: {xyz: [0.5, 0, 0.7705]}}\n"
+        "  - {name: ball, shape: sphere, size: {diameter: 0.03}, mass: 0.02, pose: {xyz: [0.5, 0, 0.84]}}\n";
+    World world;
+    world.load(parseScene(text, "u.yaml"));
+    world.step(480);
+    return world.objectPose("ball").translation().z();
+  };
+  EXPECT_NEAR(ballHeight("hull"), 0.75 + 0.04 + 0.015, 0.004);
+  // In the groove: well below the walls' top, above the table. (It rests about 5 mm lower than the groove floor's
+  // 0.775 m: a known penetration of small spheres into HACD pieces, see the README.)
+  const double in_groove = ballHeight("decomposition");
+  EXPECT_LT(in_groove, 0.75 + 0.04 + 0.015 - 0.02);
+  EXPECT_GT(in_groove, 0.75 + 0.015);
+  const std::string mesh = std::string(SCENES_DIR) + "/meshes/wedge.obj";
+  EXPECT_NE(
+      errorOf("objects:\n  - {name: u, shape: mesh, file: " + mesh + ", collision: soft, pose: {xyz: [0, 0, 1]}}\n")
+          .find("(u).collision: 'soft' is neither hull nor decomposition"),
+      std::string::npos);
+}

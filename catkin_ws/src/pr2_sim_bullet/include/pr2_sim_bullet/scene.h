@@ -51,6 +51,7 @@ struct ObjectDescription {
                                                    ///< its bounding box, m
   std::shared_ptr<const TriangleMesh> mesh;        ///< kMesh only: the surface, in the object frame
   std::string mesh_path;                           ///< kMesh only: the file it came from
+  bool decompose = false;                          ///< kMesh only: collide as convex pieces (HACD), not one hull
   /// Objects given as URDF files: the link's collision and visual parts (then shape, size and mesh describe only
   /// their bounding box, for placing the object).
   std::vector<ShapePart> collision_parts, visual_parts;
