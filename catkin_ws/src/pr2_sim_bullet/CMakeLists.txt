@@ -44,12 +44,16 @@ target_link_libraries(pr2_sim_bullet_core ${HACD_LIBRARY} ${BULLET_LIBRARIES} ${
   assimp::assimp
   ${catkin_LIBRARIES} yaml-cpp)
 
+# Scene file generator (ROS-free tool).
+add_executable(generate_scene src/tools/generate_scene.cpp)
+target_link_libraries(generate_scene pr2_sim_bullet_core)
+
 # ROS layer.
 add_library(pr2_sim_bullet_nodelets src/nodelets/simulator.cpp src/nodelets/simulator_nodelet.cpp)
 target_link_libraries(pr2_sim_bullet_nodelets pr2_sim_bullet_core ${catkin_LIBRARIES})
 add_dependencies(pr2_sim_bullet_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS pr2_sim_bullet_core pr2_sim_bullet_nodelets
+install(TARGETS pr2_sim_bullet_core pr2_sim_bullet_nodelets generate_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

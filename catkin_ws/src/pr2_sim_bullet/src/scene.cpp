@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -200,6 +201,45 @@ SceneDescription parseScene(const std::string& text, const std::string& source) 
     throw SceneError(source + ": " + e.what());
   }
   return scene;
+}
+
+std::string sceneToYaml(const SceneDescription& scene) {
+  std::ostringstream out;
+  // Shortest text that reads back to the same double: exact, and 0.6 stays "0.6". (Exactness matters: a can on its
+  // side is a rotation near gimbal lock, which amplifies rounding of its angles.)
+  auto n = [](double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+    return std::string(buf, r.ptr);
+  };
+  const TableDescription& t = scene.table;
+  out << "table: {height: " << n(t.height) << ", centre: [" << n(t.centre.x()) << ", " << n(t.centre.y())
+      << "], size: [" << n(t.size.x()) << ", " << n(t.size.y()) << "], friction: " << n(t.friction) << "}\n";
+  out << "settle_time: " << n(scene.settle_time) << "\n";
+  out << "objects:\n";
+  for (const ObjectDescription& o : scene.objects) {
+    out << "  - name: " << o.name << "\n";
+    if (!o.urdf_path.empty()) {
+      out << "    shape: urdf\n    file: " << o.urdf_path << "\n";
+    } else if (o.shape == ShapeType::kMesh) {
+      out << "    shape: mesh\n    file: " << o.mesh_path << "\n";
+      if (o.decompose) out << "    collision: decomposition\n";
+    } else if (o.shape == ShapeType::kBox) {
+      out << "    shape: box\n    size: [" << n(o.size.x()) << ", " << n(o.size.y()) << ", " << n(o.size.z()) << "]\n";
+    } else if (o.shape == ShapeType::kCylinder) {
+      out << "    shape: cylinder\n    size: {diameter: " << n(o.size.x()) << ", height: " << n(o.size.z()) << "}\n";
+    } else {
+      out << "    shape: sphere\n    size: {diameter: " << n(o.size.x()) << "}\n";
+    }
+    out << "    mass: " << n(o.mass) << "\n    friction: " << n(o.friction) << "\n";
+    out << "    colour: [" << n(o.colour.x()) << ", " << n(o.colour.y()) << ", " << n(o.colour.z()) << "]\n";
+    // rpy as the loader composes it: Rz(yaw) Ry(pitch) Rx(roll).
+    const Eigen::Vector3d ypr = o.pose.linear().eulerAngles(2, 1, 0);
+    const Eigen::Vector3d p = o.pose.translation();
+    out << "    pose: {xyz: [" << n(p.x()) << ", " << n(p.y()) << ", " << n(p.z()) << "], rpy: [" << n(ypr.z()) << ", "
+        << n(ypr.y()) << ", " << n(ypr.x()) << "]}\n";
+  }
+  return out.str();
 }
 
 SceneDescription loadSceneFile(const std::string& path) {

@@ -58,3 +58,20 @@ TEST(SceneGenerator, PilesSettleOnTheTableInTheRegion) {
     }
   }
 }
+
+TEST(SceneGenerator, ScenesWriteAndReadBackUnchanged) {
+  const SceneDescription pile = generatePile(5);
+  const SceneDescription back = parseScene(sceneToYaml(pile), "roundtrip.yaml");
+  ASSERT_EQ(back.objects.size(), pile.objects.size());
+  for (size_t i = 0; i < pile.objects.size(); ++i) {
+    const ObjectDescription &a = pile.objects[i], &b = back.objects[i];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.shape, b.shape);
+    EXPECT_TRUE(a.size.isApprox(b.size, 1e-8));
+    EXPECT_NEAR(a.mass, b.mass, 1e-9);
+    EXPECT_TRUE(a.pose.translation().isApprox(b.pose.translation(), 1e-8));
+    // Settled poses come from Bullet in float, orthonormal to about 1e-7 only.
+    EXPECT_TRUE(a.pose.linear().isApprox(b.pose.linear(), 1e-6)) << a.name;
+  }
+  EXPECT_DOUBLE_EQ(back.table.height, pile.table.height);
+}

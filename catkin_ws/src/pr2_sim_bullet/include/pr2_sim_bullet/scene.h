@@ -81,6 +81,8 @@ struct SceneDescription {
 
 /// Parses a scene file. Throws SceneError naming the file, the object (index and name) and the field.
 SceneDescription loadSceneFile(const std::string& path);
+/// The scene in the file format (mesh and URDF objects by their resolved paths); parseScene() reads it back.
+std::string sceneToYaml(const SceneDescription& scene);
 /// As loadSceneFile, from text; @p source names it in errors.
 SceneDescription parseScene(const std::string& yaml_text, const std::string& source);
 
