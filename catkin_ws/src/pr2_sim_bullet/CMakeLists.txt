@@ -52,8 +52,11 @@ target_link_libraries(generate_scene pr2_sim_bullet_core)
 add_library(pr2_sim_bullet_nodelets src/nodelets/simulator.cpp src/nodelets/simulator_nodelet.cpp)
 target_link_libraries(pr2_sim_bullet_nodelets pr2_sim_bullet_core ${catkin_LIBRARIES})
 add_dependencies(pr2_sim_bullet_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+add_executable(grasp_demo src/nodelets/grasp_demo_node.cpp)
+target_link_libraries(grasp_demo ${catkin_LIBRARIES})
+add_dependencies(grasp_demo ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS pr2_sim_bullet_core pr2_sim_bullet_nodelets generate_scene
+install(TARGETS pr2_sim_bullet_core pr2_sim_bullet_nodelets generate_scene grasp_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
