@@ -64,12 +64,13 @@ constexpr size_t kChunk = 1024;
  * integer sums. Coordinates enter the sums truncated to 2^-20 m and the normals terms to 2^-20. Integer sums do not
  * depend on the order of the points, so any subset visited in any order gives the same features.
  */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void kernelChunk(size_t n, const float* __restrict qx, const float* __restrict qy, const float* __restrict qz,
-                 const float* __restrict ngy, const float (&c)[3], const float (&boxes)[5][6], float ycentre,
-                 float zcentre, KernelSums& out) {
+/// The kernel's body. kFingerRows: the fingers and the space box share their x and z limits (the PR2 model), so
+/// those four comparisons are made once for the three boxes (30 -> 22 comparisons per point).
+template <bool kFingerRows>
+inline __attribute__((always_inline)) void kernelBody(size_t n, const float* __restrict qx, const float* __restrict qy,
+                                                      const float* __restrict qz, const float* __restrict ngy,
+                                                      const float (&c)[3], const float (&boxes)[5][6], float ycentre,
+                                                      float zcentre, KernelSums& out) {
   const float cx = c[0], cy = c[1], cz = c[2];
   float lim[5][6];
   for (int k = 0; k < 5; ++k) {
@@ -80,10 +81,21 @@ void kernelChunk(size_t n, const float* __restrict qx, const float* __restrict q
   for (size_t i = 0; i < n; ++i) {
     const float px = qx[i] - cx, py = qy[i] - cy, pz = qz[i] - cz;
     int32_t in[5];
-    for (int k = 0; k < 5; ++k) {
-      in[k] = static_cast<int32_t>(px >= lim[k][0]) & static_cast<int32_t>(px <= lim[k][1]) &
-              static_cast<int32_t>(py >= lim[k][2]) & static_cast<int32_t>(py <= lim[k][3]) &
-              static_cast<int32_t>(pz >= lim[k][4]) & static_cast<int32_t>(pz <= lim[k][5]);
+    auto inside = [&](int k) {
+      return static_cast<int32_t>(px >= lim[k][0]) & static_cast<int32_t>(px <= lim[k][1]) &
+             static_cast<int32_t>(py >= lim[k][2]) & static_cast<int32_t>(py <= lim[k][3]) &
+             static_cast<int32_t>(pz >= lim[k][4]) & static_cast<int32_t>(pz <= lim[k][5]);
+    };
+    in[0] = inside(0);
+    in[4] = inside(4);
+    if (kFingerRows) {
+      const int32_t xz = static_cast<int32_t>(px >= lim[1][0]) & static_cast<int32_t>(px <= lim[1][1]) &
+                         static_cast<int32_t>(pz >= lim[1][4]) & static_cast<int32_t>(pz <= lim[1][5]);
+      for (int k = 1; k <= 3; ++k) {
+        in[k] = xz & static_cast<int32_t>(py >= lim[k][2]) & static_cast<int32_t>(py <= lim[k][3]);
+      }
+    } else {
+      for (int k = 1; k <= 3; ++k) in[k] = inside(k);
     }
     const int32_t col = in[0] | in[1] | in[2];
     const int32_t sp = in[3] & (1 - col);
@@ -119,6 +131,25 @@ void kernelChunk(size_t n, const float* __restrict qx, const float* __restrict q
   out.max_dy = std::max(out.max_dy, max_dy);
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define GRASP_ADJUST_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define GRASP_ADJUST_CLONES
+#endif
+/// The per-point work of both evaluators, one branch-free loop that GCC vectorises (8 lanes where the CPU has AVX2,
+/// chosen at load time): see kernelBody.
+GRASP_ADJUST_CLONES void kernelChunk(size_t n, const float* __restrict qx, const float* __restrict qy,
+                                     const float* __restrict qz, const float* __restrict ngy, const float (&c)[3],
+                                     const float (&boxes)[5][6], float ycentre, float zcentre, bool finger_rows,
+                                     KernelSums& out) {
+  if (finger_rows) {
+    kernelBody<true>(n, qx, qy, qz, ngy, c, boxes, ycentre, zcentre, out);
+  } else {
+    kernelBody<false>(n, qx, qy, qz, ngy, c, boxes, ycentre, zcentre, out);
+  }
+}
+#undef GRASP_ADJUST_CLONES
+
 }  // namespace
 
 GraspEvaluator::GraspEvaluator(const GripperModel& model, PreparedCloud::Ptr cloud, const PoseFrame& frame,
@@ -133,6 +164,11 @@ GraspEvaluator::GraspEvaluator(const GripperModel& model, PreparedCloud::Ptr clo
     }
   }
   bounds_ = model_.bounds();
+  // Fingers and space box with the same x and z limits (the PR2 model) let the kernel share those comparisons.
+  finger_rows_ = true;
+  for (int k = 2; k <= 3; ++k) {
+    for (int m : {0, 1, 4, 5}) finger_rows_ = finger_rows_ && boxes_[k][m] == boxes_[1][m];
+  }
   params_.max_views = std::max(1, params_.max_views);
   params_.view_cell = std::max(1e-3, params_.view_cell);
   params_.view_after = std::max(1, params_.view_after);
@@ -154,7 +190,7 @@ void GraspEvaluator::accumulate(size_t n, const float* qx, const float* qy, cons
   KernelSums sums;
   for (size_t start = 0; start < n; start += kChunk) {
     const size_t m = std::min(kChunk, n - start);
-    kernelChunk(m, qx + start, qy + start, qz + start, ngy + start, c, boxes_, ycentre, zcentre, sums);
+    kernelChunk(m, qx + start, qy + start, qz + start, ngy + start, c, boxes_, ycentre, zcentre, finger_rows_, sums);
   }
   acc.collision += static_cast<unsigned>(sums.count[0]);
   acc.space += static_cast<unsigned>(sums.count[1]);

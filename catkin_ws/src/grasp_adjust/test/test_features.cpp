@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 using namespace grasp_adjust;
 
@@ -178,5 +179,42 @@ TEST(Features, FastEvaluatorEqualsBruteForceOnRandomClouds) {
     EXPECT_GT(ev.viewsBuilt(), 10u);
     EXPECT_LT(ev.viewsBuilt(), 60u);
     EXPECT_LT(ev.lastVisited(), c.size() / 2);
+  }
+}
+
+TEST(Features, KernelCountsMatchTheModelsOwnBoxTestForSharedAndUnsharedFingerLimits) {
+  // The kernel shares the x and z comparisons of fingers and space box when their limits agree (the PR2 model);
+  // a model whose left finger is taller takes the general path. Both must count what GripperModel::pointsInBox finds.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-0.12f, 0.12f);
+  pcl::PointCloud<pcl::PointNormal> c;
+  for (int i = 0; i < 20000; ++i) c.push_back(makePoint(u(rng) + 0.16f, u(rng), u(rng), Eigen::Vector3f(0, 1, 0)));
+  GripperModel tall;
+  Box finger = tall.box(BoxId::kLeftFinger);
+  finger.min.z() -= 0.01f;
+  finger.max.z() += 0.01f;
+  tall.setBox(BoxId::kLeftFinger, finger);
+  for (const GripperModel& model : {GripperModel(), tall}) {
+    GraspEvaluator ev(model, rawCloud(c), PoseFrame(Eigen::Isometry3d::Identity(), {0.16, 0, 0}), EvaluationParams());
+    PoseOffset s;
+    for (int k = 0; k < 20; ++k) {
+      s.translation = Eigen::Vector3d(0.003 * k - 0.03, 0.002 * k - 0.02, 0.001 * k);
+      s.yaw = 0.05 * k;
+      std::set<int> collision, space, target;
+      for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger}) {
+        for (int i : ev.pointsInBox(s, id)) collision.insert(i);
+      }
+      for (int i : ev.pointsInBox(s, BoxId::kSpace)) {
+        if (!collision.count(i)) space.insert(i);
+      }
+      for (int i : ev.pointsInBox(s, BoxId::kTarget)) {
+        if (space.count(i)) target.insert(i);
+      }
+      const Features f = ev.evaluate(s);
+      EXPECT_EQ(f.collision_points, collision.size()) << k;
+      EXPECT_EQ(f.space_points, space.size()) << k;
+      EXPECT_EQ(f.target_points, target.size()) << k;
+      EXPECT_GT(collision.size() + space.size(), 0u);
+    }
   }
 }

@@ -162,8 +162,9 @@ class GraspEvaluator {
   PreparedCloud::Ptr cloud_;
   PoseFrame frame_;
   EvaluationParams params_;
-  float boxes_[5][6];  // palm, fingers, space, target as (min x, max x, min y, max y, min z, max z)
-  Box bounds_;         // model_.bounds()
+  float boxes_[5][6];         // palm, fingers, space, target as (min x, max x, min y, max y, min z, max z)
+  Box bounds_;                // model_.bounds()
+  bool finger_rows_ = false;  // fingers and space share x and z limits: the kernel's shortcut
   std::vector<View> views_;
   std::array<std::vector<float>, 4> gather_;     // points under the model (evaluate) or being sorted (view build)
   std::vector<uint32_t> order_;                  // scratch of the view build
