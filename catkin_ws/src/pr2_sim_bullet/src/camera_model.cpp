@@ -55,4 +55,15 @@ Calibration CameraModel::calibration(double baseline) const {
   return c;
 }
 
+Eigen::Isometry3d opticalFrameLookingAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear().col(0) = x;
+  t.linear().col(1) = z.cross(x);
+  t.linear().col(2) = z;
+  t.translation() = eye;
+  return t;
+}
+
 }  // namespace pr2_sim_bullet

@@ -21,19 +21,6 @@ objects:
   - {name: ball, shape: sphere, size: {diameter: 0.06}, mass: 0.1, pose: {xyz: [0.36, 0.07, 0.78]}}
 )";
 
-/// Optical frame at @p eye looking at @p target, image x horizontal (world up is image up).
-Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear().col(0) = x;
-  t.linear().col(1) = y;
-  t.linear().col(2) = z;
-  t.translation() = eye;
-  return t;
-}
-
 /// Whether (u, v) lies on or next to an edge, where a sample is ambiguous: the depth within two pixels is not a
 /// plane (its second differences exceed @p step) or jumps.
 bool nearEdge(const cv::Mat& depth, int u, int v, float step) {
@@ -78,7 +65,7 @@ TEST(Renderer, DepthEqualsBulletRayCasts) {
   world.load(parseScene(kScene, "render.yaml"));
   Renderer renderer;
   const CameraModel camera = CameraModel::wge100Gripper();
-  const Eigen::Isometry3d optical = lookAt({0.22, 0.0, 0.98}, {0.47, 0.0, 0.77});
+  const Eigen::Isometry3d optical = opticalFrameLookingAt({0.22, 0.0, 0.98}, {0.47, 0.0, 0.77});
   const RenderOutput out = renderer.render(camera, optical, world.visuals());
   ASSERT_EQ(out.depth.cols, 640);
   ASSERT_EQ(out.depth.rows, 480);
@@ -110,7 +97,7 @@ TEST(Renderer, MeshObjectsRenderAndCollideAsTheirHull) {
   EXPECT_NEAR(world.objectPose("wedge").translation().z(), 0.77, 0.002);
   Renderer renderer;
   const CameraModel camera = CameraModel::wge100Gripper();
-  const Eigen::Isometry3d optical = lookAt({0.35, -0.08, 0.95}, {0.55, -0.08, 0.77});
+  const Eigen::Isometry3d optical = opticalFrameLookingAt({0.35, -0.08, 0.95}, {0.55, -0.08, 0.77});
   const RenderOutput out = renderer.render(camera, optical, world.visuals());
   int on_wedge = 0;
   for (int v = 4; v < 476; v += 4) {
@@ -139,9 +126,9 @@ objects:
                         "shadow.yaml"));
   Renderer renderer;
   const CameraModel camera = CameraModel::wge100Gripper();
-  const Eigen::Isometry3d optical = lookAt({0.20, 0.0, 1.02}, {0.48, 0.0, 0.75});
+  const Eigen::Isometry3d optical = opticalFrameLookingAt({0.20, 0.0, 1.02}, {0.48, 0.0, 0.75});
   ProjectorSpec projector;
-  projector.pose = lookAt({0.20, 0.05, 1.02}, {0.48, 0.05, 0.75});
+  projector.pose = opticalFrameLookingAt({0.20, 0.05, 1.02}, {0.48, 0.05, 0.75});
   const std::vector<VisualPart> parts = world.visuals();
   const RenderOutput off = renderer.render(camera, optical, parts);
   const RenderOutput on = renderer.render(camera, optical, parts, &projector);
@@ -182,7 +169,8 @@ TEST(Renderer, TexturedSurfacesAndRawBayerImages) {
   world.load(parseScene(kScene, "render.yaml"));
   Renderer renderer;
   const CameraModel camera = CameraModel::wge100Gripper();
-  const RenderOutput out = renderer.render(camera, lookAt({0.22, 0.0, 0.98}, {0.47, 0.0, 0.77}), world.visuals());
+  const RenderOutput out =
+      renderer.render(camera, opticalFrameLookingAt({0.22, 0.0, 0.98}, {0.47, 0.0, 0.77}), world.visuals());
   // The table's texture: a 20 x 20 patch of the image centre is not flat.
   cv::Mat grey;
   cv::cvtColor(out.colour, grey, cv::COLOR_RGB2GRAY);

@@ -4,7 +4,7 @@
  */
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 
@@ -52,5 +52,8 @@ class CameraModel {
   double fx_, fy_, cx_, cy_;
   std::array<double, 5> D_;
 };
+
+/// Optical frame (z forward, x image right, y image down) at @p eye looking at @p target, image x horizontal.
+Eigen::Isometry3d opticalFrameLookingAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
 
 }  // namespace pr2_sim_bullet

@@ -79,18 +79,6 @@ geometry_msgs::Pose toPose(const Eigen::Isometry3d& t) {
   return p;
 }
 
-/// Optical frame at @p eye looking at @p target with image x horizontal.
-Eigen::Isometry3d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear().col(0) = x;
-  t.linear().col(1) = z.cross(x);
-  t.linear().col(2) = z;
-  t.translation() = eye;
-  return t;
-}
-
 double positiveParam(ros::NodeHandle& pnh, const std::string& name, double fallback) {
   double v = fallback;
   pnh.param(name, v, fallback);
@@ -150,7 +138,8 @@ Simulator::Simulator(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   }
   // Head stereo pair: fixed above and behind the table, looking at its centre.
   const Eigen::Vector3d centre(scene_.table.centre.x(), scene_.table.centre.y(), scene_.table.height);
-  head_left_ = lookAt(centre + Eigen::Vector3d(-0.75, 0.045, 0.6), centre + Eigen::Vector3d(0, 0.045, 0));
+  head_left_ =
+      opticalFrameLookingAt(centre + Eigen::Vector3d(-0.75, 0.045, 0.6), centre + Eigen::Vector3d(0, 0.045, 0));
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   joints_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
