@@ -81,6 +81,16 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(${PROJECT_NAME}_test_simulator ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
   add_rostest_gtest(${PROJECT_NAME}_test_stereo_cloud test/stereo_image_proc.test test/test_stereo_cloud.cpp)
   target_link_libraries(${PROJECT_NAME}_test_stereo_cloud pr2_sim_bullet_core ${catkin_LIBRARIES})
+  # gripper_stereo_driver's chain on simulated frames (it cannot depend on the simulator, so its rostest lives here)
+  add_rostest_gtest(${PROJECT_NAME}_test_gripper_stereo test/gripper_stereo_chain.test test/test_gripper_stereo.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_gripper_stereo pr2_sim_bullet_core ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_gripper_stereo ${PROJECT_NAME}_generate_messages_cpp)
+  # reactive_tactile's reactive grasp against the plain grasp, seeded trials (it cannot depend on the simulator)
+  add_rostest_gtest(${PROJECT_NAME}_test_reactive_grasp_trials test/reactive_grasp_trials.test
+    test/test_reactive_grasp_trials.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_reactive_grasp_trials ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_reactive_grasp_trials ${PROJECT_NAME}_generate_messages_cpp
+    ${catkin_EXPORTED_TARGETS})
 endif()
 
 # Benchmarks (Google Benchmark); built with the workspace, run by scripts/bench.
