@@ -174,7 +174,9 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
   // Lane k of block b holds disparity md + 16 b + k.
   const __m256i lane = _mm256_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const int uniqueness = uniquenessFactor(f.uniqueness);
-  unsigned short* costs = f.window_costs;
+  unsigned short* row = f.window_costs;  // W x D: one row of window costs
+  std::vector<unsigned short> excluded(D);
+  unsigned short* excluded_costs = excluded.data();
 
   auto rowL = [&](int y) { return f.left_filtered->ptr<uint8_t>(y); };
   auto rowR = [&](int y) { return f.right_reversed->ptr<uint8_t>(y); };
@@ -232,15 +234,23 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
         for (int b = 0; b < NB; ++b)
           sum[b] = _mm256_add_epi16(sum[b], _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c + b * 16)));
       }
-      if (x < w - 1) continue;
-      const int xo = x - h;
+      // Pass 1 only stores each pixel's window costs; pass 2 decides the pixels. Split, the decisions of
+      // consecutive pixels are independent and overlap in the CPU (one pass interleaved, their long dependency
+      // chains did not).
+      if (x >= w - 1)
+        for (int b = 0; b < NB; ++b)
+          _mm256_storeu_si256(reinterpret_cast<__m256i*>(row + static_cast<size_t>(x - h) * D + b * 16), sum[b]);
+    }
+    for (int xo = h; xo < W - h; ++xo) {
       // Disparities whose right window leaves the image are not candidates: k <= kmax.
       const int kmax = std::min(D - 1, xo - h - md);
       if (kmax < 0) continue;
       const int texture = tex_bottom[xo + h + 1] - tex_top[xo + h + 1] - tex_bottom[xo - h] + tex_top[xo - h];
       if (texture < f.texture_threshold) continue;
 
+      const unsigned short* costs = row + static_cast<size_t>(xo) * D;
       __m256i cost[NB];
+      for (int b = 0; b < NB; ++b) sum[b] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(costs + b * 16));
       __m256i lowest = _mm256_set1_epi16(-1);
       if (kmax < D - 1) {  // near the left border only
         for (int b = 0; b < NB; ++b) {
@@ -269,7 +279,9 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
       const int best = best_block * 16 + __builtin_ctz(masks[best_block]) / 2;
       // At a range cut short by the image border the true match may lie beyond it.
       bool valid = !(kmax < D - 1 && best == kmax);
-      for (int b = 0; b < NB; ++b) _mm256_storeu_si256(reinterpret_cast<__m256i*>(costs + b * 16), cost[b]);
+      if (kmax < D - 1)  // the neighbours' costs below are read from memory: make them the excluded ones too
+        for (int b = 0; b < NB; ++b) _mm256_storeu_si256(reinterpret_cast<__m256i*>(excluded_costs + b * 16), cost[b]);
+      if (kmax < D - 1) costs = excluded_costs;
       if (f.uniqueness > 0) {
         // Ambiguous if any cost other than the best and its two neighbours is at or below the threshold: count the
         // lanes at or below it (one vector op per block) and compare with the count among those three.
@@ -323,7 +335,7 @@ void DisparityMatcher::computeFast(const cv::Mat& left, const cv::Mat& right, cv
   cv::absdiff(left_filtered_, cv::Scalar(cap), texture);
   cv::integral(texture, texture_integral_, CV_32S);
   column_costs_.resize(static_cast<size_t>(W) * D);
-  window_costs_.resize(D);
+  window_costs_.resize(static_cast<size_t>(W) * D);
 
   FastFrame f;
   f.left_filtered = &left_filtered_;
