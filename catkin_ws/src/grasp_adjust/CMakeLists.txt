@@ -11,23 +11,24 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   actionlib actionlib_msgs diagnostic_updater dynamic_reconfigure geometry_msgs message_generation nodelet
-  pcl_conversions pluginlib roscpp sensor_msgs std_msgs tf2 tf2_eigen tf2_geometry_msgs tf2_ros visualization_msgs)
+  pcl_conversions pluginlib roscpp sensor_msgs std_msgs tf2 std_srvs tf2_eigen tf2_geometry_msgs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(PCL 1.10 REQUIRED COMPONENTS common features filters octree kdtree search)
 find_package(yaml-cpp REQUIRED)
+find_package(octomap REQUIRED)
 
 add_message_files(FILES GraspFeatures.msg GraspCandidate.msg)
-add_service_files(FILES ScoreGrasp.srv)
+add_service_files(FILES ScoreGrasp.srv ClearBox.srv SaveMap.srv)
 add_action_files(FILES AdjustGrasp.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs sensor_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/AdjustGrasp.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES grasp_adjust_core
+  LIBRARIES grasp_adjust_core grasp_adjust_fusion
   CATKIN_DEPENDS actionlib actionlib_msgs dynamic_reconfigure geometry_msgs message_runtime nodelet roscpp sensor_msgs
-    std_msgs visualization_msgs
-  DEPENDS EIGEN3 PCL YAML_CPP)
+    std_msgs std_srvs visualization_msgs
+  DEPENDS EIGEN3 OCTOMAP PCL YAML_CPP)
 
 include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
@@ -36,6 +37,10 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${PCL_I
 add_library(grasp_adjust_core
   src/cell_grid.cpp src/gripper_model.cpp src/prepared_cloud.cpp src/grasp_evaluator.cpp src/grasp_search.cpp)
 target_link_libraries(grasp_adjust_core ${PCL_LIBRARIES} yaml-cpp)
+# Cloud fusion in an OctoMap (its own library: the search does not need OctoMap).
+add_library(grasp_adjust_fusion src/cloud_fusion.cpp)
+target_include_directories(grasp_adjust_fusion SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(grasp_adjust_fusion ${OCTOMAP_LIBRARIES})
 # No FMA contraction: the fast and brute-force evaluators must round alike (they are compared bit for bit).
 target_compile_options(grasp_adjust_core PRIVATE -ffp-contract=off)
 
@@ -43,12 +48,15 @@ target_compile_options(grasp_adjust_core PRIVATE -ffp-contract=off)
 add_library(grasp_adjust_nodelets src/nodelets/adjust_grasp_server.cpp src/nodelets/adjust_grasp_nodelet.cpp
   src/nodelets/ros_conversions.cpp)
 target_link_libraries(grasp_adjust_nodelets grasp_adjust_core ${catkin_LIBRARIES})
+add_library(grasp_adjust_fusion_nodelets src/nodelets/cloud_fusion_server.cpp src/nodelets/cloud_fusion_nodelet.cpp)
+target_link_libraries(grasp_adjust_fusion_nodelets grasp_adjust_fusion ${PCL_LIBRARIES} ${catkin_LIBRARIES})
+add_dependencies(grasp_adjust_fusion_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 add_dependencies(grasp_adjust_nodelets ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 add_executable(adjust_grasp_node src/nodelets/adjust_grasp_node.cpp)
 target_link_libraries(adjust_grasp_node grasp_adjust_nodelets ${catkin_LIBRARIES})
 
-install(TARGETS grasp_adjust_core grasp_adjust_nodelets adjust_grasp_node
+install(TARGETS grasp_adjust_core grasp_adjust_fusion grasp_adjust_fusion_nodelets grasp_adjust_nodelets adjust_grasp_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -68,6 +76,11 @@ if(CATKIN_ENABLE_TESTING)
     test/test_search.cpp)
   target_link_libraries(${PROJECT_NAME}_test_core grasp_adjust_core grasp_adjust_testing gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test_core PRIVATE TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  catkin_add_gtest(${PROJECT_NAME}_test_fusion test/test_cloud_fusion.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_fusion grasp_adjust_fusion gtest_main)
+  add_rostest_gtest(${PROJECT_NAME}_test_cloud_fusion_node test/cloud_fusion.test test/test_cloud_fusion_node.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_cloud_fusion_node ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_cloud_fusion_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest_gtest(${PROJECT_NAME}_test_action_server test/action_server.test test/test_action_server.cpp)
   target_link_libraries(${PROJECT_NAME}_test_action_server grasp_adjust_testing ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_action_server ${PROJECT_NAME}_generate_messages_cpp)

@@ -33,6 +33,8 @@
   <depend>visualization_msgs</depend>
   <depend>eigen</depend>
   <depend>libpcl-all-dev</depend>
+  <depend>octomap</depend>
+  <depend>std_srvs</depend>
   <depend>yaml-cpp</depend>
 
   <test_depend>rostest</test_depend>
