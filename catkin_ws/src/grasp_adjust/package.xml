@@ -38,6 +38,8 @@
   <depend>yaml-cpp</depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>pr2_sim_bullet</test_depend>
+  <test_depend>gripper_stereo_driver</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>roslaunch</test_depend>
