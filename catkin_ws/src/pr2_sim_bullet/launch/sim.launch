@@ -11,7 +11,11 @@
   <arg name="projector_mode" default="2"/>         <!-- 0 off, 1 on, 2 alternate -->
   <arg name="headless" default="true"/>
   <param name="/use_sim_time" value="true"/>
-  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <!-- 8 worker threads: the whole stack can share this manager, and the actions' clients block threads while they
+       wait; with the default 4 the simulator's own services could starve. -->
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+    <param name="num_worker_threads" value="8"/>
+  </node>
   <node pkg="nodelet" type="nodelet" name="simulator" args="load pr2_sim_bullet/simulator $(arg manager)"
         output="screen">
     <param name="scene" value="$(arg scene)"/>

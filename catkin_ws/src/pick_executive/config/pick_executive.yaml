@@ -1,0 +1,38 @@
+# Parameters of the pick_executive nodelet (private namespace). Distances in m, forces in N, timeouts in s of wall
+# time (every wait is also bounded by the wall clock, whatever /clock does).
+
+# --- Workspace (pregrasps) ---
+frame: base_footprint            # gravity-aligned frame (z up) of the pregrasps and of table_height
+table_height: 0.75               # z of the table top (pr2_sim_bullet's scenes; set it from the scene or perception)
+workspace_centre: [0.6, 0.0]     # x, y the fixed pregrasps look at (the simulator's table centre)
+robot_position: [0.0, 0.0]       # x, y the side pregrasp approaches from
+fingertip_offset: 0.186          # G to the fingertip front along Gx (pr2_sim_bullet's URDF)
+top_clearance: 0.18              # fingertips above the table at the top pregrasp (paper)
+side_clearance: 0.06             # fingertips above the table at the side pregrasp (paper)
+side_standoff: 0.15              # fingertips this far before the workspace centre at the side pregrasp (ours)
+backoff: 0.10                    # pregrasp = grasp backed off along Gx (design notes section 2)
+
+# --- Motion and grasp ---
+move_speed: 0.1                  # m/s of free moves
+max_contact_force: 20.0          # N, reactive grasp force limit, plain close effort, lift force limit
+max_gap: 0.09                    # widest opening
+min_opening: 0.02                # narrowest approach opening sent to the grasp
+opening_margin: 0.0              # added to grasp_adjust's suggested opening (which already has its own margin)
+max_lift: 0.3                    # largest lift_height accepted
+
+# --- Verdict ---
+finger_joints: [r_gripper_l_finger_joint, r_gripper_r_finger_joint]  # gap = sum of these joint_states positions
+empty_gap: 0.0                   # gap of the closed, empty gripper
+min_object_gap: 0.002            # above empty_gap counts as holding something (reactive_tactile's value)
+require_pads: true               # also require both pads (cells 7-21) above their free-hand baseline
+pad_margin: 225                  # counts above baseline (reactive_tactile's pad margin)
+baseline_samples: 10             # pressure samples after each pregrasp move for the baseline (max per cell)
+
+# --- Timeouts (wall s) ---
+server_timeout: 30.0
+move_timeout: 60.0
+gripper_timeout: 30.0
+cloud_timeout: 20.0              # for a cloud stamped after the last move
+adjust_timeout: 20.0
+grasp_timeout: 120.0             # the whole reactive grasp
+state_timeout: 10.0              # joint_states / pressure after the lift, pressure baseline

@@ -1,0 +1,42 @@
+<launch>
+  <!-- The whole stack in ONE nodelet manager (sim_manager): the Bullet simulator, the gripper stereo chain,
+       grasp_adjust, the reactive grasp and the pick executive, so images, clouds and pressure pass as shared
+       pointers without copies. Send a pick_executive/Pickup goal to /pickup. -->
+  <arg name="scene" default="$(find pr2_sim_bullet)/scenes/soup_can.yaml"/>
+  <arg name="table_height" default="0.75" doc="m, the scene's table top (all of pr2_sim_bullet's scenes: 0.75)"/>
+  <arg name="camera_rate" default="10.0" doc="Hz of simulated time"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="projector_mode" default="2" doc="0 off, 1 on, 2 alternate"/>
+  <!-- organised cloud: grasp_adjust's integral-image normals need it; it crops and voxel-filters itself -->
+  <arg name="cloud" default="gripper_stereo/points2"/>
+
+  <include file="$(find pr2_sim_bullet)/launch/sim.launch">
+    <arg name="scene" value="$(arg scene)"/>
+    <arg name="manager" value="sim_manager"/>
+    <arg name="camera_rate" value="$(arg camera_rate)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="projector_mode" value="$(arg projector_mode)"/>
+  </include>
+  <include file="$(find gripper_stereo_driver)/launch/gripper_stereo.launch">
+    <arg name="manager" value="sim_manager"/>
+    <arg name="start_manager" value="false"/>
+    <arg name="projector_mode" value="$(arg projector_mode)"/>
+  </include>
+  <include file="$(find grasp_adjust)/launch/grasp_adjust.launch">
+    <arg name="manager" value="sim_manager"/>
+    <arg name="start_manager" value="false"/>
+    <arg name="cloud" value="$(arg cloud)"/>
+    <arg name="working_frame" value="base_footprint"/>
+  </include>
+  <include file="$(find reactive_tactile)/launch/reactive_grasp.launch">
+    <arg name="manager" value="sim_manager"/>
+    <arg name="start_manager" value="false"/>
+    <arg name="pressure" value="pressure"/>
+  </include>
+  <include file="$(find pick_executive)/launch/pick_executive.launch">
+    <arg name="manager" value="sim_manager"/>
+    <arg name="start_manager" value="false"/>
+    <arg name="cloud" value="$(arg cloud)"/>
+    <arg name="table_height" value="$(arg table_height)"/>
+  </include>
+</launch>

@@ -1,0 +1,122 @@
+/**
+ * @file pick_executive.h
+ * @brief ROS layer of the pick executive: the `pickup` action (pick_executive/Pickup) sequencing the simulator's
+ * (or robot's) motion actions, the gripper stereo cloud, grasp_adjust and reactive_tactile.
+ */
+#pragma once
+
+#include "pick_executive/PickupAction.h"
+#include "pick_executive/pick_core.h"
+
+#include <actionlib/client/simple_action_client.h>
+#include <actionlib/server/simple_action_server.h>
+#include <grasp_adjust/AdjustGraspAction.h>
+#include <reactive_tactile/GripperCommandAction.h>
+#include <reactive_tactile/MoveGripperAction.h>
+#include <reactive_tactile/PressureState.h>
+#include <reactive_tactile/ReactiveGraspAction.h>
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace pick_executive {
+
+/**
+ * @brief Serves `pickup`: one goal at a time (a new goal preempts the running one at its next wait).
+ *
+ * Interfaces (relative to the node's namespace):
+ *  - action server `pickup` (Pickup);
+ *  - action clients `move_gripper`, `gripper_command` (reactive_tactile), `adjust_grasp` (grasp_adjust),
+ *    `reactive_grasp` (reactive_tactile), made on the first goal: actionlib's client constructor blocks until ROS
+ *    time is valid, which in `onInit` would block a nodelet manager that has still to load the simulator;
+ *  - `cloud` (sensor_msgs/PointCloud2), subscribed only while waiting for a fresh cloud (the stereo chain is lazy);
+ *  - `joint_states` (finger gap = sum of `~finger_joints`) and `pressure` (reactive_tactile/PressureState).
+ *
+ * Every wait is bounded in wall time as well, so a simulator whose clock stops gives an error, not a hang.
+ * Parameters: see config/pick_executive.yaml.
+ */
+class PickExecutive {
+ public:
+  PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~PickExecutive();
+
+ private:
+  using MoveClient = actionlib::SimpleActionClient<reactive_tactile::MoveGripperAction>;
+  using GripperClient = actionlib::SimpleActionClient<reactive_tactile::GripperCommandAction>;
+  using AdjustClient = actionlib::SimpleActionClient<grasp_adjust::AdjustGraspAction>;
+  using ReactiveClient = actionlib::SimpleActionClient<reactive_tactile::ReactiveGraspAction>;
+
+  /// Outcome of one step: code is a PickupResult error code (SUCCESS to go on).
+  struct Status {
+    int32_t code = PickupResult::SUCCESS;
+    std::string message;
+    bool ok() const { return code == PickupResult::SUCCESS; }
+  };
+
+  void execute(const PickupGoalConstPtr& goal);
+  Status run(const PickupGoal& goal, PickupResult* result);
+  void startPhase(Phase phase);
+  void endPhase(PickupResult* result);
+
+  Status ensureClients(bool need_reactive);
+  template <class Client>
+  Status waitForServer(Client& client, const std::string& name, int32_t code);
+  /// Waits for the client's goal to finish: PREEMPTED (after cancelling it) on a preempt request, @p timeout_code
+  /// after @p wall_timeout s.
+  template <class Client>
+  Status waitDone(Client& client, const std::string& what, double wall_timeout, int32_t timeout_code);
+
+  Status move(const geometry_msgs::PoseStamped& target, bool guarded, const std::string& what,
+              reactive_tactile::MoveGripperResult* out);
+  Status commandGripper(double gap, double effort, reactive_tactile::GripperCommandResult* out);
+  /// A cloud stamped after @p after (and pad baselines from samples after it).
+  Status sense(const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
+  Status adjust(uint8_t mode, const geometry_msgs::PoseStamped& intended, const sensor_msgs::PointCloud2ConstPtr& cloud,
+                grasp_adjust::GraspCandidate* best);
+  Status graspReactive(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
+  Status graspPlain(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
+  Status verdict(const ros::Time& after);
+
+  void onCloud(const sensor_msgs::PointCloud2ConstPtr& msg);
+  void onJointStates(const sensor_msgs::JointStateConstPtr& msg);
+  void onPressure(const reactive_tactile::PressureStateConstPtr& msg);
+  bool preemptRequested() const;
+  double openingFor(const grasp_adjust::GraspCandidate& grasp) const;
+
+  ros::NodeHandle nh_, pnh_;
+  // Parameters (config/pick_executive.yaml).
+  Workspace workspace_;
+  std::string frame_;
+  HoldParams hold_;
+  double backoff_ = 0.1, max_lift_ = 0.3, move_speed_ = 0.1, max_contact_force_ = 20.0, max_gap_ = 0.09;
+  double opening_margin_ = 0.0, min_opening_ = 0.02;
+  double server_timeout_ = 30.0, move_timeout_ = 60.0, gripper_timeout_ = 30.0, cloud_timeout_ = 20.0;
+  double adjust_timeout_ = 20.0, grasp_timeout_ = 120.0, state_timeout_ = 10.0;
+  int pad_margin_ = 225, baseline_samples_ = 10;
+  std::vector<std::string> finger_joints_;
+
+  std::unique_ptr<MoveClient> move_client_;
+  std::unique_ptr<GripperClient> gripper_client_;
+  std::unique_ptr<AdjustClient> adjust_client_;
+  std::unique_ptr<ReactiveClient> reactive_client_;
+
+  ros::Subscriber cloud_sub_, joint_sub_, pressure_sub_;
+  mutable std::mutex mutex_;  // guards the latest messages below
+  sensor_msgs::PointCloud2ConstPtr latest_cloud_;
+  double latest_gap_ = 0.0;
+  ros::Time latest_gap_stamp_;
+  std::deque<reactive_tactile::PressureStateConstPtr> pressure_;  // recent samples, oldest first
+  std::vector<int16_t> l_baseline_, r_baseline_;
+
+  Phase phase_ = Phase::kMoveToPregrasp;
+  ros::Time phase_start_;
+  std::unique_ptr<actionlib::SimpleActionServer<PickupAction>> server_;
+};
+
+}  // namespace pick_executive

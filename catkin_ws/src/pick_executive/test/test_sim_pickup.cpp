@@ -1,0 +1,128 @@
+// The pick executive on the whole simulated stack (rostest: test/sim_pickup.test): an invalid goal is refused
+// without moving the hand, then one TOP pickup of the soup can with global search and the reactive grasp succeeds,
+// and the simulator's ground truth (used here only, never by the executive) shows the can lifted by ~lift_height.
+#include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
+#include <pick_executive/PickupAction.h>
+#include <pr2_sim_bullet/GetObjectPoses.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+using PickupClient = actionlib::SimpleActionClient<pick_executive::PickupAction>;
+
+bool objectPose(const std::string& name, geometry_msgs::Pose* out) {
+  pr2_sim_bullet::GetObjectPoses srv;
+  if (!ros::service::call("get_object_poses", srv)) return false;
+  for (size_t i = 0; i < srv.response.names.size(); ++i) {
+    if (srv.response.names[i] == name) {
+      *out = srv.response.poses[i];
+      return true;
+    }
+  }
+  return false;
+}
+
+class SimPickup : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60);
+    while (!client_.isServerConnected() && ros::WallTime::now() < deadline) ros::WallDuration(0.05).sleep();
+    ASSERT_TRUE(client_.isServerConnected()) << "no pickup server";
+    ASSERT_TRUE(ros::service::waitForService("get_object_poses", ros::Duration(60)));
+    // Goals stamped 0 (no /clock yet) would be dropped by the server as older than its last goal.
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(30);
+    while (ros::Time::now().isZero() && ros::WallTime::now() < end) ros::WallDuration(0.01).sleep();
+    ASSERT_FALSE(ros::Time::now().isZero()) << "no /clock";
+  }
+
+  /// Sends @p goal and waits at most @p wall_timeout wall seconds (the sim clock may run at any rate).
+  bool send(const pick_executive::PickupGoal& goal, double wall_timeout) {
+    client_.sendGoal(goal);
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_timeout);
+    while (ros::ok() && ros::WallTime::now() < end) {
+      if (client_.getState().isDone()) return client_.getResult() != nullptr;
+      ros::WallDuration(0.01).sleep();
+    }
+    client_.cancelGoal();
+    return false;
+  }
+
+  PickupClient client_{"pickup", true};
+};
+
+TEST_F(SimPickup, InvalidGoalsAreRefusedWithoutMoving) {
+  geometry_msgs::Pose before, after;
+  ASSERT_TRUE(objectPose("soup_can", &before));
+  pick_executive::PickupGoal goal;
+  goal.pregrasp = 7;
+  ASSERT_TRUE(send(goal, 30));
+  EXPECT_FALSE(client_.getResult()->success);
+  EXPECT_EQ(client_.getResult()->error_code, pick_executive::PickupResult::INVALID_GOAL);
+  EXPECT_TRUE(client_.getResult()->phase_names.empty()) << "an invalid goal must not start any phase";
+  goal.pregrasp = pick_executive::PickupGoal::GIVEN;
+  goal.given_pregrasp.header.frame_id = "world";
+  goal.given_pregrasp.pose.orientation.w = 1.3;
+  ASSERT_TRUE(send(goal, 30));
+  EXPECT_EQ(client_.getResult()->error_code, pick_executive::PickupResult::INVALID_GOAL);
+  goal.pregrasp = pick_executive::PickupGoal::TOP;
+  goal.lift_height = -0.05;
+  ASSERT_TRUE(send(goal, 30));
+  EXPECT_EQ(client_.getResult()->error_code, pick_executive::PickupResult::INVALID_GOAL);
+  ASSERT_TRUE(objectPose("soup_can", &after));
+  EXPECT_NEAR(after.position.z, before.position.z, 1e-3);
+}
+
+TEST_F(SimPickup, TopPickupWithGlobalSearchAndReactiveGraspLiftsTheCan) {
+  ros::NodeHandle pnh("~");
+  double lift = 0.1;
+  pnh.param("lift_height", lift, lift);
+  geometry_msgs::Pose start, end;
+  ASSERT_TRUE(objectPose("soup_can", &start));
+  pick_executive::PickupGoal goal;
+  goal.pregrasp = pick_executive::PickupGoal::TOP;
+  goal.use_global = true;
+  goal.use_reactive = true;
+  goal.lift_height = lift;
+  const ros::WallTime t0 = ros::WallTime::now();
+  const ros::Time s0 = ros::Time::now();
+  ASSERT_TRUE(send(goal, 180)) << "no result within 180 s";
+  const double wall = (ros::WallTime::now() - t0).toSec(), sim = (ros::Time::now() - s0).toSec();
+  const auto r = client_.getResult();
+  ASSERT_TRUE(objectPose("soup_can", &end));
+  const double rise = end.position.z - start.position.z;
+  std::printf("pickup: %s (%d: %s), %.1f s wall, %.1f s simulated, can rose %.4f m (lift %.3f m)\n",
+              r->success ? "success" : "failure", r->error_code, r->error_message.c_str(), wall, sim, rise, lift);
+  for (size_t i = 0; i < r->phase_names.size() && i < r->phase_times.size(); ++i)
+    std::printf("  %-22s %.2f s\n", r->phase_names[i].c_str(), r->phase_times[i]);
+  EXPECT_TRUE(r->success) << r->error_message;
+  EXPECT_EQ(r->error_code, pick_executive::PickupResult::SUCCESS) << r->error_message;
+  EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_NEAR(rise, lift, 0.2 * lift) << "ground truth: the can did not rise with the hand";
+  // Every phase of the global pipeline ran once, in order (SENSE twice), each timed.
+  const std::vector<std::string> expected{
+      "MOVE_TO_PREGRASP", "SENSE", "GLOBAL_SEARCH", "MOVE_TO_NEW_PREGRASP", "SENSE", "LOCAL_SEARCH", "GRASP", "LIFT",
+      "VERDICT"};
+  EXPECT_EQ(r->phase_names, expected);
+  ASSERT_EQ(r->phase_times.size(), r->phase_names.size());
+  for (double t : r->phase_times) EXPECT_GE(t, 0.0);
+  EXPECT_EQ(r->chosen_grasp.header.frame_id, "base_footprint");
+  // The chosen grasp's pivot is over the can (within its radius, 3.25 cm).
+  EXPECT_LT(std::hypot(r->chosen_grasp.pose.position.x - start.position.x,
+                       r->chosen_grasp.pose.position.y - start.position.y),
+            0.0325);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_sim_pickup");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
