@@ -9,17 +9,17 @@ endif()
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS actionlib actionlib_msgs geometry_msgs grasp_adjust message_generation nodelet
-  pluginlib reactive_tactile roscpp sensor_msgs)
+  pluginlib reactive_tactile roscpp sensor_msgs tf2_eigen)
 find_package(Eigen3 REQUIRED)
 
-add_action_files(FILES Pickup.action)
+add_action_files(FILES ClearTable.action Pickup.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES pick_executive_core
   CATKIN_DEPENDS actionlib actionlib_msgs geometry_msgs grasp_adjust message_runtime nodelet reactive_tactile roscpp
-    sensor_msgs
+    sensor_msgs tf2_eigen
   DEPENDS EIGEN3)
 
 include_directories(include)
@@ -54,5 +54,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(${PROJECT_NAME}_test_sim_pickup SYSTEM PRIVATE ${pr2_sim_bullet_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_sim_pickup ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_sim_pickup ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS}
+    ${pr2_sim_bullet_EXPORTED_TARGETS})
+  # Several scenes on one stack: SIDE pickup, NOTHING_SEEN from an empty view, clear_table into the bin.
+  add_rostest_gtest(${PROJECT_NAME}_test_sim_scenarios test/sim_scenarios.test test/test_sim_scenarios.cpp)
+  target_include_directories(${PROJECT_NAME}_test_sim_scenarios SYSTEM PRIVATE ${pr2_sim_bullet_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_sim_scenarios ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_sim_scenarios ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS}
     ${pr2_sim_bullet_EXPORTED_TARGETS})
 endif()

@@ -24,6 +24,7 @@
   <depend>reactive_tactile</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <depend>tf2_eigen</depend>
   <depend>eigen</depend>
   <!-- launch/sim_pipeline.launch starts the stereo chain and the simulator -->
   <exec_depend>gripper_stereo_driver</exec_depend>

@@ -23,3 +23,11 @@ table_margin: 0.005
 max_cloud_age: 2.0
 tf_timeout: 0.2
 max_markers: 5
+# The hand's own palm and fingers (the model's boxes, grown by self_padding) are removed from the cloud: the gripper
+# camera sees its open fingers. Empty self_frame disables the filter.
+self_frame: ""                # the launch files of the gripper-camera pipelines set r_gripper_palm_link
+self_padding: 0.01
+# Isolated points (fewer than outlier_min_neighbours others within outlier_radius m, after the voxel filter) are
+# stereo noise, not objects: removed, so that an empty view is EMPTY_CLOUD. 0 disables.
+outlier_min_neighbours: 3
+outlier_radius: 0.01

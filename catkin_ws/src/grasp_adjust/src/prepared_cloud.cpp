@@ -3,10 +3,12 @@
 #include <pcl/common/transforms.h>
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/features/normal_3d_omp.h>
+#include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace grasp_adjust {
 
@@ -42,6 +44,17 @@ PreparedCloud::PreparedCloud(const pcl::PointCloud<pcl::PointNormal>& world_clou
     const float leaf = static_cast<float>(params.voxel_size);
     grid.setLeafSize(leaf, leaf, leaf);
     grid.filter(*filtered);
+  }
+
+  if (params.outlier_min_neighbours > 0 && !filtered->empty()) {
+    pcl::PointCloud<pcl::PointNormal>::Ptr dense(new pcl::PointCloud<pcl::PointNormal>);
+    pcl::RadiusOutlierRemoval<pcl::PointNormal> outliers;
+    outliers.setInputCloud(filtered);
+    outliers.setRadiusSearch(params.outlier_radius);
+    outliers.setMinNeighborsInRadius(params.outlier_min_neighbours);
+    outliers.filter(*dense);
+    stats_.outliers = filtered->size() - dense->size();
+    filtered = dense;
   }
 
   std::vector<Eigen::Vector3f> points, normals;
@@ -185,6 +198,23 @@ PreparedCloud::Ptr prepareCloud(const pcl::PointCloud<pcl::PointXYZ>& sensor_clo
   pcl::PointCloud<pcl::PointNormal> world;
   pcl::transformPointCloudWithNormals(*with_normals, world, world_from_sensor.matrix());
   return std::make_shared<const PreparedCloud>(world, params, has_table, table_height, region);
+}
+
+size_t removeHandPoints(pcl::PointCloud<pcl::PointXYZ>& cloud, const GripperModel& model,
+                        const Eigen::Isometry3f& gripper_from_sensor, float padding) {
+  const std::array<Box, 3> hand{model.box(BoxId::kPalm).inflated(padding), model.box(BoxId::kLeftFinger).inflated(padding),
+                                model.box(BoxId::kRightFinger).inflated(padding)};
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  size_t removed = 0;
+  for (pcl::PointXYZ& p : cloud) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const Eigen::Vector3f g = gripper_from_sensor * p.getVector3fMap();
+    if (hand[0].contains(g) || hand[1].contains(g) || hand[2].contains(g)) {
+      p.x = p.y = p.z = kNaN;
+      ++removed;
+    }
+  }
+  return removed;
 }
 
 }  // namespace grasp_adjust

@@ -1,4 +1,5 @@
 #include "grasp_adjust/grasp_evaluator.h"
+#include "grasp_adjust/prepared_cloud.h"
 
 #include <gtest/gtest.h>
 
@@ -217,4 +218,57 @@ TEST(Features, KernelCountsMatchTheModelsOwnBoxTestForSharedAndUnsharedFingerLim
       EXPECT_GT(collision.size() + space.size(), 0u);
     }
   }
+}
+
+TEST(PreparedCloud, HandPointsAreRemovedAndTheRestKept) {
+  const GripperModel model;
+  // Sensor 5 cm behind G, looking along Gx (the gripper camera's situation, simplified).
+  Eigen::Isometry3f gripper_from_sensor = Eigen::Isometry3f::Identity();
+  gripper_from_sensor.translation() = Eigen::Vector3f(-0.05f, 0.f, 0.f);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  auto addAtG = [&](float x, float y, float z) {  // a point given in G, stored in the sensor frame
+    const Eigen::Vector3f s = gripper_from_sensor.inverse() * Eigen::Vector3f(x, y, z);
+    cloud.push_back(pcl::PointXYZ(s.x(), s.y(), s.z()));
+  };
+  addAtG(0.16f, 0.06f, 0.f);     // on the left finger
+  addAtG(0.16f, -0.06f, 0.005f); // on the right finger
+  addAtG(0.190f, 0.06f, 0.f);    // 5 mm past the fingertip: inside the 1 cm padding
+  addAtG(0.16f, 0.f, 0.f);       // between the fingers: an object, kept
+  addAtG(0.30f, 0.06f, 0.f);     // far ahead of the left finger, kept
+  cloud.push_back(pcl::PointXYZ(std::nanf(""), 0.f, 0.f));
+  EXPECT_EQ(removeHandPoints(cloud, model, gripper_from_sensor, 0.01f), 3u);
+  EXPECT_FALSE(std::isfinite(cloud[0].x));
+  EXPECT_FALSE(std::isfinite(cloud[1].x));
+  EXPECT_FALSE(std::isfinite(cloud[2].x));
+  EXPECT_TRUE(std::isfinite(cloud[3].x));
+  EXPECT_TRUE(std::isfinite(cloud[4].x));
+  EXPECT_EQ(cloud.size(), 6u) << "organised clouds keep their size";
+  EXPECT_EQ(removeHandPoints(cloud, model, gripper_from_sensor, 0.f), 0u) << "already removed";
+}
+
+TEST(PreparedCloud, IsolatedPointsAreDroppedWhenAsked) {
+  // A 4 x 4 cm patch sampled every 3 mm (a voxelised surface) and three specks far from it and from each other.
+  pcl::PointCloud<pcl::PointNormal> world;
+  auto add = [&](float x, float y, float z) {
+    pcl::PointNormal p;
+    p.x = x;
+    p.y = y;
+    p.z = z;
+    p.normal_x = p.normal_y = 0.f;
+    p.normal_z = 1.f;
+    world.push_back(p);
+  };
+  for (int i = 0; i < 14; ++i)
+    for (int j = 0; j < 14; ++j) add(0.003f * i, 0.003f * j, 0.05f);
+  add(0.2f, 0.f, 0.05f);
+  add(0.f, 0.2f, 0.08f);
+  add(-0.2f, -0.2f, 0.02f);
+  PrepareParams params;
+  params.voxel_size = 0.0;
+  const PreparedCloud plain(world, params, true, 0.0, Region());
+  EXPECT_EQ(plain.size(), 14u * 14u + 3u) << "off by default";
+  params.outlier_min_neighbours = 3;
+  const PreparedCloud filtered(world, params, true, 0.0, Region());
+  EXPECT_EQ(filtered.size(), 14u * 14u) << "the patch stays whole, corners included";
+  EXPECT_EQ(filtered.stats().outliers, 3u);
 }

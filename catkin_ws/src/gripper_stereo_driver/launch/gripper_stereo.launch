@@ -7,16 +7,17 @@
   <arg name="manager" default="gripper_stereo_manager"/>
   <arg name="start_manager" default="true"/>
   <arg name="camera" default="gripper_stereo"/>
-  <!-- sim: the simulator publishes the raw pairs and the projector state; v4l2: two UVC webcams; replay: files -->
+  <!-- sim: the simulator publishes the raw pairs and the projector state; driver: the robot's own camera driver
+       does (the PR2's wge100_camera on its forearm/gripper pair); v4l2: two UVC webcams; replay: files -->
   <arg name="source" default="sim"/>
   <!-- 0 off, 1 on, 2 alternate (textured and plain frames interleaved) -->
   <arg name="projector_mode" default="2"/>
   <!-- how the projector is commanded: service (simulator or robot driver), serial (projector board), none -->
-  <arg name="projector_backend" default="$(eval 'service' if arg('source') == 'sim' else 'none')"/>
+  <arg name="projector_backend" default="$(eval 'service' if arg('source') in ('sim', 'driver') else 'none')"/>
   <arg name="projector_service" default="/set_projector_mode"/>
   <arg name="serial_device" default="/dev/ttyACM0"/>
   <!-- which frames the stereo chain uses: textured (projector lit), plain, or raw (every frame, no projector sync) -->
-  <arg name="stream" default="$(eval 'textured' if arg('source') == 'sim' else 'raw')"/>
+  <arg name="stream" default="$(eval 'textured' if arg('source') in ('sim', 'driver') else 'raw')"/>
   <arg name="crop_frame" default="r_gripper_palm_link"/>
   <arg name="use_color" default="true"/>
   <!-- camera source (v4l2 / replay) -->
@@ -36,7 +37,7 @@
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <group ns="$(arg camera)">
-    <node if="$(eval arg('source') != 'sim')" pkg="nodelet" type="nodelet" name="camera_source"
+    <node if="$(eval arg('source') not in ('sim', 'driver'))" pkg="nodelet" type="nodelet" name="camera_source"
           args="load gripper_stereo_driver/camera_source $(arg manager_path)" output="screen">
       <param name="input" value="$(arg source)"/>
       <param name="left_device" value="$(arg left_device)"/>

@@ -6,7 +6,12 @@
   <arg name="table_height" default="0.75" doc="m, the scene's table top (all of pr2_sim_bullet's scenes: 0.75)"/>
   <arg name="camera_rate" default="10.0" doc="Hz of simulated time"/>
   <arg name="real_time_factor" default="1.0"/>
+  <!-- s of simulated time the reactive grasp waits for a pressure sample: delivery delays in the shared manager are
+       wall time, so above real time they stretch by the factor (0.5 s is the robot's value) -->
+  <arg name="sample_timeout" default="$(eval max(0.5, 0.25 * float(arg('real_time_factor'))))"/>
   <arg name="projector_mode" default="2" doc="0 off, 1 on, 2 alternate"/>
+  <arg name="stream" default="textured"
+       doc="frames the stereo chain matches: textured (projector lit), plain (unlit) or raw (all; with projector_mode 0)"/>
   <!-- organised cloud: grasp_adjust's integral-image normals need it; it crops and voxel-filters itself -->
   <arg name="cloud" default="gripper_stereo/points2"/>
 
@@ -16,22 +21,27 @@
     <arg name="camera_rate" value="$(arg camera_rate)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="projector_mode" value="$(arg projector_mode)"/>
+    <!-- the hand starts high (tall objects), the executive moves it to the pregrasp -->
+    <arg name="home_clearance" value="0.4"/>
   </include>
   <include file="$(find gripper_stereo_driver)/launch/gripper_stereo.launch">
     <arg name="manager" value="sim_manager"/>
     <arg name="start_manager" value="false"/>
     <arg name="projector_mode" value="$(arg projector_mode)"/>
+    <arg name="stream" value="$(arg stream)"/>
   </include>
   <include file="$(find grasp_adjust)/launch/grasp_adjust.launch">
     <arg name="manager" value="sim_manager"/>
     <arg name="start_manager" value="false"/>
     <arg name="cloud" value="$(arg cloud)"/>
     <arg name="working_frame" value="base_footprint"/>
+    <arg name="self_frame" value="r_gripper_palm_link"/>
   </include>
   <include file="$(find reactive_tactile)/launch/reactive_grasp.launch">
     <arg name="manager" value="sim_manager"/>
     <arg name="start_manager" value="false"/>
     <arg name="pressure" value="pressure"/>
+    <arg name="sample_timeout" value="$(arg sample_timeout)"/>
   </include>
   <include file="$(find pick_executive)/launch/pick_executive.launch">
     <arg name="manager" value="sim_manager"/>

@@ -10,6 +10,8 @@
   <arg name="encoding" default="bayer_bggr8"/>     <!-- or mono8 -->
   <arg name="projector_mode" default="2"/>         <!-- 0 off, 1 on, 2 alternate -->
   <arg name="headless" default="true"/>
+  <arg name="home_clearance" default="0.18"
+       doc="m, fingertips above the table at the hand's start (the paper's top pregrasp); higher for tall objects"/>
   <param name="/use_sim_time" value="true"/>
   <!-- 8 worker threads: the whole stack can share this manager, and the actions' clients block threads while they
        wait; with the default 4 the simulator's own services could starve. -->
@@ -24,5 +26,6 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="encoding" value="$(arg encoding)"/>
     <param name="projector_mode" value="$(arg projector_mode)"/>
+    <param name="home_clearance" value="$(arg home_clearance)"/>
   </node>
 </launch>

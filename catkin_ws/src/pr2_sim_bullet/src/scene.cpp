@@ -153,6 +153,12 @@ ObjectDescription parseObject(const YAML::Node& node, const std::string& where, 
 
 }  // namespace
 
+BinDescription defaultBin(const TableDescription& table) {
+  BinDescription bin;
+  bin.centre = table.centre + Eigen::Vector2d(0.0, -(0.5 * table.size.y() + 0.25));
+  return bin;
+}
+
 SceneDescription parseScene(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
@@ -164,7 +170,7 @@ SceneDescription parseScene(const std::string& text, const std::string& source) 
   SceneDescription scene;
   scene.source = source;
   try {
-    checkKeys(root, {"table", "objects", "settle_time"}, source);
+    checkKeys(root, {"table", "bin", "objects", "settle_time"}, source);
     if (const YAML::Node t = root["table"]) {
       const std::string where = source + ": table";
       if (!t.IsMap()) throw SceneError(where + ": expected a map");
@@ -180,6 +186,29 @@ SceneDescription parseScene(const std::string& text, const std::string& source) 
         scene.table.size = {positive(t["size"][0], where + ".size[0]"), positive(t["size"][1], where + ".size[1]")};
       }
       if (t["friction"]) scene.table.friction = number(t["friction"], where + ".friction");
+    }
+    // The bin's default place follows the table; `bin: none` removes it.
+    scene.bin = defaultBin(scene.table);
+    if (const YAML::Node b = root["bin"]) {
+      const std::string where = source + ": bin";
+      if (b.IsScalar() && b.as<std::string>() == "none") {
+        scene.bin.enabled = false;
+      } else {
+        if (!b.IsMap()) throw SceneError(where + ": expected a map or 'none'");
+        checkKeys(b, {"centre", "size", "rim_height", "depth"}, where);
+        if (b["centre"]) {
+          if (!b["centre"].IsSequence() || b["centre"].size() != 2) throw SceneError(where + ".centre: expected [x, y]");
+          scene.bin.centre = {number(b["centre"][0], where + ".centre[0]"), number(b["centre"][1], where + ".centre[1]")};
+        }
+        if (b["size"]) {
+          if (!b["size"].IsSequence() || b["size"].size() != 2) throw SceneError(where + ".size: expected [x, y]");
+          scene.bin.size = {positive(b["size"][0], where + ".size[0]"), positive(b["size"][1], where + ".size[1]")};
+        }
+        if (b["rim_height"]) scene.bin.rim_height = positive(b["rim_height"], where + ".rim_height");
+        if (b["depth"]) scene.bin.depth = positive(b["depth"], where + ".depth");
+        if (scene.bin.depth >= scene.bin.rim_height)
+          throw SceneError(where + ".depth: must be less than rim_height (the bin stands on the floor at z = 0)");
+      }
     }
     if (root["settle_time"]) {
       scene.settle_time = number(root["settle_time"], source + ": settle_time");
@@ -215,6 +244,13 @@ std::string sceneToYaml(const SceneDescription& scene) {
   const TableDescription& t = scene.table;
   out << "table: {height: " << n(t.height) << ", centre: [" << n(t.centre.x()) << ", " << n(t.centre.y())
       << "], size: [" << n(t.size.x()) << ", " << n(t.size.y()) << "], friction: " << n(t.friction) << "}\n";
+  if (scene.bin.enabled) {
+    const BinDescription& b = scene.bin;
+    out << "bin: {centre: [" << n(b.centre.x()) << ", " << n(b.centre.y()) << "], size: [" << n(b.size.x()) << ", "
+        << n(b.size.y()) << "], rim_height: " << n(b.rim_height) << ", depth: " << n(b.depth) << "}\n";
+  } else {
+    out << "bin: none\n";
+  }
   out << "settle_time: " << n(scene.settle_time) << "\n";
   out << "objects:\n";
   for (const ObjectDescription& o : scene.objects) {

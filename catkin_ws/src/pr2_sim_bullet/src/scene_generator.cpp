@@ -65,6 +65,7 @@ SceneDescription generatePacked(uint32_t seed, const GeneratorParams& p) {
     SceneDescription scene;
     scene.source = "packed(seed " + std::to_string(seed) + ")";
     scene.table = p.table;
+    scene.bin = defaultBin(p.table);
     std::vector<std::pair<Eigen::Vector2d, double>> placed;  // footprint centre and radius
     for (ObjectDescription o : draw(rng, p.objects)) {
       const double r = footprintRadius(o);
@@ -93,6 +94,7 @@ SceneDescription generatePile(uint32_t seed, const GeneratorParams& p) {
   SceneDescription scene;
   scene.source = "pile(seed " + std::to_string(seed) + ")";
   scene.table = p.table;
+  scene.bin = defaultBin(p.table);
   World world;
   const auto inRegion = [&](const Eigen::Isometry3d& pose) {
     const Eigen::Vector2d d = pose.translation().head<2>() - p.region_centre;

@@ -297,6 +297,31 @@ struct World::Impl {
 };
 
 namespace {
+/// One slab of the bin, in the world frame.
+struct BinPart {
+  Eigen::Vector3d size;
+  Eigen::Isometry3d pose;
+};
+
+/// The bin's bottom and four walls (1 cm thick), standing on the floor; the inside is bin.size x bin.depth.
+std::vector<BinPart> binParts(const BinDescription& bin) {
+  constexpr double kWall = 0.01;
+  const double bottom_top = bin.rim_height - bin.depth;
+  const Eigen::Vector3d c(bin.centre.x(), bin.centre.y(), 0.0);
+  const double ox = 0.5 * bin.size.x() + 0.5 * kWall, oy = 0.5 * bin.size.y() + 0.5 * kWall;
+  auto at = [&](double x, double y, double z) { return Eigen::Isometry3d(Eigen::Translation3d(c + Eigen::Vector3d(x, y, z))); };
+  std::vector<BinPart> parts;
+  // The bottom is a solid block down to the floor, so the bin needs no legs.
+  parts.push_back({Eigen::Vector3d(bin.size.x() + 2 * kWall, bin.size.y() + 2 * kWall, bottom_top),
+                   at(0, 0, 0.5 * bottom_top)});
+  const double wall_z = bottom_top + 0.5 * bin.depth;
+  parts.push_back({Eigen::Vector3d(kWall, bin.size.y() + 2 * kWall, bin.depth), at(-ox, 0, wall_z)});
+  parts.push_back({Eigen::Vector3d(kWall, bin.size.y() + 2 * kWall, bin.depth), at(ox, 0, wall_z)});
+  parts.push_back({Eigen::Vector3d(bin.size.x(), kWall, bin.depth), at(0, -oy, wall_z)});
+  parts.push_back({Eigen::Vector3d(bin.size.x(), kWall, bin.depth), at(0, oy, wall_z)});
+  return parts;
+}
+
 void requirePositive(double v, const char* name) {
   if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument(std::string(name) + " must be positive and finite");
 }
@@ -344,6 +369,17 @@ void World::load(const SceneDescription& scene) {
       Eigen::Translation3d(t.centre.x(), t.centre.y(), t.height - 0.5 * params_.table_thickness));
   next->add(std::make_unique<btBoxShape>(btVector3(0.5 * t.size.x(), 0.5 * t.size.y(), 0.5 * params_.table_thickness)),
             0.0, t.friction, table_pose, "table");
+  // The floor (z = 0), so that a dropped or fallen object comes to rest instead of falling for ever.
+  next->add(std::make_unique<btBoxShape>(btVector3(5.0, 5.0, 0.05)), 0.0, 1.0,
+            Eigen::Isometry3d(Eigen::Translation3d(t.centre.x(), t.centre.y(), -0.05)), "floor");
+  if (scene.bin.enabled) {
+    auto bin = std::make_unique<btCompoundShape>();
+    for (const BinPart& part : binParts(scene.bin)) {
+      next->shapes.push_back(std::make_unique<btBoxShape>(toBullet(0.5 * part.size)));
+      bin->addChildShape(toBullet(part.pose), next->shapes.back().get());
+    }
+    next->add(std::move(bin), 0.0, 0.6, Eigen::Isometry3d::Identity(), "bin");
+  }
   for (const ObjectDescription& o : scene.objects) {
     if (!o.collision_parts.empty()) {
       // A URDF object: a compound of its collision parts; inertia of the compound's bounding box.
@@ -425,6 +461,17 @@ std::vector<VisualPart> World::visuals() const {
   table.colour = Eigen::Vector3d(0.62, 0.50, 0.36);  // light wood
   table.texture_seed = 9001;
   out.push_back(table);
+  if (impl_->scene.bin.enabled) {
+    for (const BinPart& part : binParts(impl_->scene.bin)) {
+      VisualPart v;
+      v.shape = ShapeType::kBox;
+      v.size = part.size;
+      v.pose = part.pose;
+      v.colour = Eigen::Vector3d(0.25, 0.35, 0.45);  // blue-grey plastic
+      v.texture_seed = 0;
+      out.push_back(v);
+    }
+  }
   uint32_t seed = 1;
   for (const ObjectDescription& o : impl_->scene.objects) {
     if (!o.visual_parts.empty()) {
@@ -522,5 +569,24 @@ Eigen::Isometry3d World::gripperFramePose(const std::string& frame) const {
 double World::fingerPosition(int finger) const { return handOf(impl_->hand).fingerPosition(finger); }
 std::vector<FingertipContact> World::fingertipContacts() const { return handOf(impl_->hand).fingertipContacts(); }
 double World::handContactForce() const { return handOf(impl_->hand).contactForce(); }
+
+ObjectLocation World::objectLocation(const std::string& name) const {
+  const Eigen::Vector3d p = objectPose(name).translation();
+  const BinDescription& b = impl_->scene.bin;
+  if (b.enabled && std::abs(p.x() - b.centre.x()) <= 0.5 * b.size.x() &&
+      std::abs(p.y() - b.centre.y()) <= 0.5 * b.size.y() && p.z() >= b.rim_height - b.depth &&
+      p.z() <= b.rim_height + 0.05)
+    return ObjectLocation::kInBin;
+  if (impl_->hand) {
+    for (const FingertipContact& c : fingertipContacts()) {
+      if (c.body == name) return ObjectLocation::kElsewhere;  // in the hand
+    }
+  }
+  const TableDescription& t = impl_->scene.table;
+  if (std::abs(p.x() - t.centre.x()) <= 0.5 * t.size.x() && std::abs(p.y() - t.centre.y()) <= 0.5 * t.size.y() &&
+      p.z() > t.height && p.z() < t.height + kOnTableHeight)
+    return ObjectLocation::kOnTable;
+  return ObjectLocation::kElsewhere;
+}
 
 }  // namespace pr2_sim_bullet

@@ -219,3 +219,47 @@ TEST(Scene, ConvexDecompositionKeepsAGrooveOpen) {
           .find("(u).collision: 'soft' is neither hull nor decomposition"),
       std::string::npos);
 }
+
+TEST(Scene, BinDefaultsBesideTheTableAndCanBeMovedOrRemoved) {
+  const SceneDescription s = parseScene(kBox, "box.yaml");
+  ASSERT_TRUE(s.bin.enabled);
+  EXPECT_NEAR(s.bin.centre.x(), 0.5, 1e-12);  // the table centre's x
+  EXPECT_NEAR(s.bin.centre.y(), -(0.3 + 0.25), 1e-12);
+  const SceneDescription moved =
+      parseScene(std::string(kBox) + "bin: {centre: [1.5, 0.2], size: [0.3, 0.2], rim_height: 0.4, depth: 0.2}\n", "b");
+  EXPECT_EQ(moved.bin.centre, Eigen::Vector2d(1.5, 0.2));
+  EXPECT_EQ(moved.bin.size, Eigen::Vector2d(0.3, 0.2));
+  EXPECT_FALSE(parseScene(std::string(kBox) + "bin: none\n", "b").bin.enabled);
+  // Round trip through the writer keeps the bin.
+  const SceneDescription back = parseScene(sceneToYaml(moved), "again");
+  EXPECT_EQ(back.bin.centre, moved.bin.centre);
+  EXPECT_DOUBLE_EQ(back.bin.depth, 0.2);
+  EXPECT_FALSE(parseScene(sceneToYaml(parseScene(std::string(kBox) + "bin: none\n", "b")), "n").bin.enabled);
+  EXPECT_NE(errorOf(std::string(kBox) + "bin: {depth: 0.6, rim_height: 0.5}\n").find("bin.depth"), std::string::npos);
+  EXPECT_NE(errorOf(std::string(kBox) + "bin: {colour: 1}\n").find("bin"), std::string::npos);
+  EXPECT_NE(errorOf(std::string(kBox) + "bin: yes\n").find("bin"), std::string::npos);
+}
+
+TEST(World, DroppedObjectsLandInTheBinOrOnTheFloor) {
+  World world;
+  SceneDescription s = parseScene(kBox, "box.yaml");
+  const BinDescription& bin = s.bin;
+  // The box falls from above the bin's middle, the can from beyond the table's far edge.
+  s.objects[0].pose.translation() = Eigen::Vector3d(bin.centre.x(), bin.centre.y(), bin.rim_height + 0.2);
+  s.objects[1].pose.translation() = Eigen::Vector3d(1.3, 0.0, 0.9);
+  world.load(s);
+  EXPECT_EQ(world.objectLocation("box"), ObjectLocation::kElsewhere);  // in the air
+  world.step(480);
+  const Eigen::Vector3d box = world.objectPose("box").translation();
+  EXPECT_EQ(world.objectLocation("box"), ObjectLocation::kInBin) << box.transpose();
+  EXPECT_NEAR(box.z(), bin.rim_height - bin.depth, 0.05) << "rests on the bin's bottom";
+  EXPECT_EQ(world.objectLocation("can"), ObjectLocation::kElsewhere);
+  EXPECT_LT(world.objectPose("can").translation().z(), 0.1) << "on the floor";
+  EXPECT_GT(world.objectPose("can").translation().z(), 0.0);
+  // An object on the table is on the table.
+  World plain;
+  plain.load(parseScene(kBox, "box.yaml"));
+  plain.step(60);
+  EXPECT_EQ(plain.objectLocation("can"), ObjectLocation::kOnTable);
+  EXPECT_THROW(plain.objectLocation("nothing"), std::out_of_range);
+}

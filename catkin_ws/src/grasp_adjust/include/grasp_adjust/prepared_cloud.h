@@ -5,6 +5,7 @@
 #pragma once
 
 #include "grasp_adjust/cell_grid.h"
+#include "grasp_adjust/gripper_model.h"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -28,6 +29,12 @@ struct PrepareParams {
   double voxel_size = 0.003;
   /// Points lower than table_height + table_margin (m) are table, not object.
   double table_margin = 0.005;
+  /// Isolated points (stereo mismatches, speckles at long range) are dropped after the voxel filter: a point with
+  /// fewer than outlier_min_neighbours others within outlier_radius (m) goes (PCL RadiusOutlierRemoval). A surface
+  /// voxelised at 3 mm has about 30 neighbours in 1 cm, an edge about 10. 0 disables (the core's default; the
+  /// nodelet's config enables it), so that a view of an empty table is EMPTY_CLOUD, not NO_VIABLE_GRASP.
+  int outlier_min_neighbours = 0;
+  double outlier_radius = 0.01;
   /// Cell (m) of the uniform grid index used by the fast evaluator.
   double index_resolution = 0.01;
   /// Organised clouds: normals on every s-th row and column only (the other points are dropped), s the largest
@@ -49,6 +56,7 @@ struct PrepareStats {
   size_t finite_points = 0;
   size_t above_table = 0;
   size_t in_region = 0;
+  size_t outliers = 0;  ///< isolated points removed (after the voxel filter)
   size_t output_points = 0;
 };
 
@@ -148,5 +156,16 @@ pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl:
 PreparedCloud::Ptr prepareCloud(const pcl::PointCloud<pcl::PointXYZ>& sensor_cloud,
                                 const Eigen::Isometry3f& world_from_sensor, const PrepareParams& params, bool has_table,
                                 double table_height, const Region& region);
+
+/**
+ * @brief Sets to NaN the points of @p cloud (sensor frame) inside the hand's own palm and finger boxes grown by
+ * @p padding, with the hand at @p gripper_from_sensor. Returns how many it removed.
+ *
+ * The gripper camera sees its own open fingers (tens of thousands of points 18 cm above the table at the top
+ * pregrasp); left in, every candidate near them counts them as collisions and an empty view looks cluttered. The
+ * model's finger boxes are at full opening, as the hand is when it looks. NaN keeps an organised cloud organised.
+ */
+size_t removeHandPoints(pcl::PointCloud<pcl::PointXYZ>& cloud, const GripperModel& model,
+                        const Eigen::Isometry3f& gripper_from_sensor, float padding);
 
 }  // namespace grasp_adjust

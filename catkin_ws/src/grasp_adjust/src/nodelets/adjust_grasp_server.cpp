@@ -30,6 +30,21 @@ AdjustGraspServer::AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   // Gravity-aligned frame in which the table height is given and yaw is searched (z up).
   pnh_.param<std::string>("working_frame", working_frame_, "base_footprint");
   pnh_.param("tf_timeout", tf_timeout_, 0.2);  // s to wait for a transform
+  // Isolated-point filter (PrepareParams::outlier_*): not in dynamic_reconfigure, set at start.
+  pnh_.param("outlier_min_neighbours", prepare_params_.outlier_min_neighbours, 3);
+  pnh_.param("outlier_radius", prepare_params_.outlier_radius, 0.01);
+  if (prepare_params_.outlier_min_neighbours < 0 || !(prepare_params_.outlier_radius > 0)) {
+    ROS_ERROR("~outlier_min_neighbours must be >= 0 and ~outlier_radius > 0 m; using 3 and 0.01");
+    prepare_params_.outlier_min_neighbours = 3;
+    prepare_params_.outlier_radius = 0.01;
+  }
+  // The hand whose own palm and fingers are removed from the cloud (its frame G; empty: no filter), with padding.
+  pnh_.param<std::string>("self_frame", self_frame_, "r_gripper_palm_link");
+  pnh_.param("self_padding", self_padding_, 0.01);
+  if (!(self_padding_ >= 0) || !std::isfinite(self_padding_)) {
+    ROS_ERROR("~self_padding must be a non-negative distance in m, not %f; using 0.01", self_padding_);
+    self_padding_ = 0.01;
+  }
   pnh_.param("max_markers", max_markers_, 5);  // results drawn in ~markers
   if (tf_timeout_ < 0 || !std::isfinite(tf_timeout_)) {
     ROS_ERROR("~tf_timeout must be a non-negative number of seconds, not %f; using 0.2", tf_timeout_);
@@ -55,7 +70,7 @@ AdjustGraspServer::AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   diag_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.force_update(); });
   action_server_.start();
   ROS_INFO("grasp_adjust: serving %s in working frame '%s'",
-           ros::names::resolve(nh_.getNamespace(), "adjust_grasp").c_str(), working_frame_.c_str());
+           nh_.resolveName("adjust_grasp").c_str(), working_frame_.c_str());
 }
 
 void AdjustGraspServer::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud) {
@@ -170,6 +185,18 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
 
   pcl::PointCloud<pcl::PointXYZ> sensor_cloud;
   pcl::fromROSMsg(*cloud, sensor_cloud);
+  if (!self_frame_.empty()) {
+    // The hand's own fingers in the gripper camera's view are not objects (see removeHandPoints).
+    try {
+      const Eigen::Isometry3d gripper_from_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(
+          self_frame_, cloud->header.frame_id, cloud->header.stamp, ros::Duration(tf_timeout_)));
+      if (removeHandPoints(sensor_cloud, model_, gripper_from_sensor.cast<float>(), static_cast<float>(self_padding_)) > 0)
+        sensor_cloud.is_dense = false;
+    } catch (const tf2::TransformException& e) {
+      return fail(AdjustGraspResult::TF_ERROR, "cannot transform the cloud to ~self_frame '" + self_frame_ +
+                                                   "' (empty disables the hand filter): " + e.what());
+    }
+  }
   size_t finite = 0;
   for (const auto& p : sensor_cloud) finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
   if (finite == 0) {
@@ -186,7 +213,7 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     return fail(AdjustGraspResult::EMPTY_CLOUD,
                 "no points near the intended grasp: " + std::to_string(st.finite_points) + " finite, " +
                     std::to_string(st.above_table) + " above the table, " + std::to_string(st.in_region) +
-                    " within reach of the search; check the pose, the table height and the cloud frame");
+                    " within reach of the search, " + std::to_string(st.outliers) + " of them isolated; check the pose, the table height and the cloud frame");
   }
   job.evaluator = std::make_unique<GraspEvaluator>(model_, prepared, frame, eval_params);
   job.outcome = search(*job.evaluator, mode, search_params, progress);

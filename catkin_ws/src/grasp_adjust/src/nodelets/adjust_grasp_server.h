@@ -66,6 +66,8 @@ class AdjustGraspServer {
 
   std::string working_frame_;
   double tf_timeout_ = 0.2;
+  std::string self_frame_;      // frame G of the hand whose own points are removed (empty: none)
+  double self_padding_ = 0.01;  // m grown on its palm and finger boxes
   int max_markers_ = 5;
   GripperModel model_;
 

@@ -1,5 +1,7 @@
 #include "pick_executive.h"
 
+#include <tf2_eigen/tf2_eigen.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -17,25 +19,23 @@ constexpr double kPoll = 0.005;  // s (wall) between checks of a running wait
 geometry_msgs::PoseStamped toMsg(const Eigen::Isometry3d& pose, const std::string& frame) {
   geometry_msgs::PoseStamped m;
   m.header.frame_id = frame;
-  const Eigen::Quaterniond q(pose.linear());
-  m.pose.position.x = pose.translation().x();
-  m.pose.position.y = pose.translation().y();
-  m.pose.position.z = pose.translation().z();
-  m.pose.orientation.x = q.x();
-  m.pose.orientation.y = q.y();
-  m.pose.orientation.z = q.z();
-  m.pose.orientation.w = q.w();
+  m.pose = tf2::toMsg(pose);
   return m;
 }
 
 Eigen::Quaterniond quaternionOf(const geometry_msgs::Pose& p) {
-  return Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z);
+  Eigen::Quaterniond q;
+  tf2::fromMsg(p.orientation, q);
+  return q;
 }
 
+/// Poses from other nodes may carry a quaternion off unit norm by rounding (validated to 1e-3 where it matters):
+/// normalised before it becomes a rotation matrix.
 Eigen::Isometry3d fromMsg(const geometry_msgs::Pose& p) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = quaternionOf(p).normalized().toRotationMatrix();
-  out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  geometry_msgs::Pose unit = p;
+  unit.orientation = tf2::toMsg(quaternionOf(p).normalized());
+  Eigen::Isometry3d out;
+  tf2::fromMsg(unit, out);
   return out;
 }
 
@@ -88,6 +88,27 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("adjust_timeout", adjust_timeout_, adjust_timeout_);
   pnh_.param("grasp_timeout", grasp_timeout_, grasp_timeout_);
   pnh_.param("state_timeout", state_timeout_, state_timeout_);
+  std::vector<double> bin{bin_position_.x(), bin_position_.y(), bin_position_.z()};
+  pnh_.param("bin_position", bin, bin);
+  if (bin.size() == 3 && std::isfinite(bin[0]) && std::isfinite(bin[1]) && std::isfinite(bin[2]))
+    bin_position_ = Eigen::Vector3d(bin[0], bin[1], bin[2]);
+  else
+    ROS_ERROR("pick_executive: ~bin_position needs 3 finite values [x, y, z]; keeping the default");
+  pnh_.param("carry_height", carry_height_, carry_height_);
+  pnh_.param("transfer_speed", transfer_speed_, transfer_speed_);
+  pnh_.param("clear_lift", clear_lift_, clear_lift_);
+  pnh_.param("max_consecutive_failures", max_consecutive_failures_, max_consecutive_failures_);
+  pnh_.param("max_attempts", max_attempts_, max_attempts_);
+  if (!(transfer_speed_ > 0) || !std::isfinite(carry_height_) || !(clear_lift_ > 0) ||
+      max_consecutive_failures_ < 1 || max_attempts_ < 1) {
+    ROS_ERROR("pick_executive: ~transfer_speed and ~clear_lift must be positive, ~carry_height finite, "
+              "~max_consecutive_failures and ~max_attempts at least 1; using the defaults");
+    transfer_speed_ = 0.25;
+    carry_height_ = 1.25;
+    clear_lift_ = 0.1;
+    max_consecutive_failures_ = 2;
+    max_attempts_ = 20;
+  }
   finger_joints_ = {"r_gripper_l_finger_joint", "r_gripper_r_finger_joint"};
   pnh_.param("finger_joints", finger_joints_, finger_joints_);
   const std::string ws_error = workspace_.validate();
@@ -98,12 +119,17 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   server_ = std::make_unique<actionlib::SimpleActionServer<PickupAction>>(
       nh_, "pickup", [this](const PickupGoalConstPtr& goal) { execute(goal); }, false);
   server_->start();
-  ROS_INFO("pick_executive: serving %s (pregrasps in '%s', table at %.3f m)",
-           ros::names::resolve(nh_.getNamespace(), "pickup").c_str(), frame_.c_str(), workspace_.table_height);
+  clear_server_ = std::make_unique<actionlib::SimpleActionServer<ClearTableAction>>(
+      nh_, "clear_table", [this](const ClearTableGoalConstPtr& goal) { executeClear(goal); }, false);
+  clear_server_->start();
+  // resolveName, not ros::names::resolve(ns, "literal"): that overload set takes a literal as its bool argument.
+  ROS_INFO("pick_executive: serving %s and %s (pregrasps in '%s', table at %.3f m)", nh_.resolveName("pickup").c_str(),
+           nh_.resolveName("clear_table").c_str(), frame_.c_str(), workspace_.table_height);
 }
 
 PickExecutive::~PickExecutive() {
   if (server_) server_->shutdown();
+  if (clear_server_) clear_server_->shutdown();
 }
 
 void PickExecutive::onCloud(const sensor_msgs::PointCloud2ConstPtr& msg) {
@@ -132,7 +158,10 @@ void PickExecutive::onPressure(const reactive_tactile::PressureStateConstPtr& ms
   while (pressure_.size() > 100) pressure_.pop_front();
 }
 
-bool PickExecutive::preemptRequested() const { return server_->isPreemptRequested() || !ros::ok(); }
+bool PickExecutive::preemptRequested() const {
+  if (!ros::ok()) return true;
+  return clearing_ ? clear_server_->isPreemptRequested() : server_->isPreemptRequested();
+}
 
 void PickExecutive::startPhase(Phase phase) {
   phase_ = phase;
@@ -140,7 +169,13 @@ void PickExecutive::startPhase(Phase phase) {
   PickupFeedback fb;
   fb.phase = static_cast<uint8_t>(phase);
   fb.phase_name = phaseName(phase);
-  server_->publishFeedback(fb);
+  if (clearing_) {
+    clear_feedback_.pickup = fb;
+    clear_feedback_.attempt_done = false;
+    clear_server_->publishFeedback(clear_feedback_);
+  } else {
+    server_->publishFeedback(fb);
+  }
   ROS_INFO("pick_executive: %s", fb.phase_name.c_str());
 }
 
@@ -210,6 +245,7 @@ PickExecutive::Status PickExecutive::move(const geometry_msgs::PoseStamped& targ
   Status s = waitDone(*move_client_, what, move_timeout_, PickupResult::MOTION_BLOCKED);
   if (!s.ok()) return s;
   *out = *move_client_->getResult();
+  if (!out->final_pose.header.frame_id.empty()) last_pose_ = out->final_pose;
   return {};
 }
 
@@ -341,6 +377,7 @@ PickExecutive::Status PickExecutive::graspReactive(const grasp_adjust::GraspCand
   const auto r = reactive_client_->getResult();
   using RR = reactive_tactile::ReactiveGraspResult;
   const std::string msg = "reactive_grasp: code " + std::to_string(r->error_code) + ": " + r->error_message;
+  if (!r->final_pose.header.frame_id.empty()) last_pose_ = r->final_pose;
   if (r->success && r->error_code == RR::SUCCESS) {
     *hand = r->final_pose;
     return {};
@@ -401,6 +438,7 @@ PickExecutive::Status PickExecutive::verdict(const ros::Time& after) {
 }
 
 void PickExecutive::execute(const PickupGoalConstPtr& goal) {
+  std::lock_guard<std::mutex> busy(run_mutex_);
   PickupResult result;
   const Status s = run(*goal, &result);
   result.success = s.ok();
@@ -418,6 +456,25 @@ void PickExecutive::execute(const PickupGoalConstPtr& goal) {
   }
 }
 
+PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) const {
+  if (goal.pregrasp == PickupGoal::TOP || goal.pregrasp == PickupGoal::SIDE) {
+    const std::string e = workspace_.validate();
+    if (!e.empty()) return {PickupResult::INVALID_GOAL, e};
+    *pregrasp = toMsg(goal.pregrasp == PickupGoal::TOP ? topPregrasp(workspace_) : sidePregrasp(workspace_), frame_);
+    return {};
+  }
+  if (goal.pregrasp == PickupGoal::GIVEN) {
+    const auto& p = goal.given_pregrasp.pose;
+    const std::string e = validatePose(Eigen::Vector3d(p.position.x, p.position.y, p.position.z), quaternionOf(p));
+    if (!e.empty()) return {PickupResult::INVALID_GOAL, "given_pregrasp: " + e};
+    if (goal.given_pregrasp.header.frame_id.empty())
+      return {PickupResult::INVALID_GOAL, "given_pregrasp: empty frame_id"};
+    *pregrasp = goal.given_pregrasp;
+    return {};
+  }
+  return {PickupResult::INVALID_GOAL, "unknown pregrasp " + std::to_string(goal.pregrasp) + " (TOP 0, SIDE 1, GIVEN 2)"};
+}
+
 PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* result) {
   // --- Goal checks: nothing moves for an invalid goal.
   const double lift = goal.lift_height == 0.0 ? 0.1 : goal.lift_height;
@@ -425,22 +482,9 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
     return {PickupResult::INVALID_GOAL,
             "lift_height " + std::to_string(goal.lift_height) + " outside [0, " + std::to_string(max_lift_) + "] m"};
   geometry_msgs::PoseStamped pregrasp;
-  if (goal.pregrasp == PickupGoal::TOP || goal.pregrasp == PickupGoal::SIDE) {
-    const std::string e = workspace_.validate();
-    if (!e.empty()) return {PickupResult::INVALID_GOAL, e};
-    pregrasp = toMsg(goal.pregrasp == PickupGoal::TOP ? topPregrasp(workspace_) : sidePregrasp(workspace_), frame_);
-  } else if (goal.pregrasp == PickupGoal::GIVEN) {
-    const auto& p = goal.given_pregrasp.pose;
-    const std::string e = validatePose(Eigen::Vector3d(p.position.x, p.position.y, p.position.z), quaternionOf(p));
-    if (!e.empty()) return {PickupResult::INVALID_GOAL, "given_pregrasp: " + e};
-    if (goal.given_pregrasp.header.frame_id.empty())
-      return {PickupResult::INVALID_GOAL, "given_pregrasp: empty frame_id"};
-    pregrasp = goal.given_pregrasp;
-  } else {
-    return {PickupResult::INVALID_GOAL,
-            "unknown pregrasp " + std::to_string(goal.pregrasp) + " (TOP 0, SIDE 1, GIVEN 2)"};
-  }
-  Status s = ensureClients(goal.use_reactive);
+  Status s = pregraspOf(goal, &pregrasp);
+  if (!s.ok()) return s;
+  s = ensureClients(goal.use_reactive);
   if (!s.ok()) return s;
 
   // --- Pregrasp: open wide (the camera sees between the fingers, and the pad baselines need free pads).
@@ -483,10 +527,12 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
     if (!s.ok()) return s;
   }
 
-  startPhase(Phase::kLocalSearch);
-  s = adjust(grasp_adjust::AdjustGraspGoal::LOCAL_SEARCH, chosen.pose, cloud, &chosen);
-  endPhase(result);
-  if (!s.ok()) return s;
+  if (!goal.skip_local) {
+    startPhase(Phase::kLocalSearch);
+    s = adjust(grasp_adjust::AdjustGraspGoal::LOCAL_SEARCH, chosen.pose, cloud, &chosen);
+    endPhase(result);
+    if (!s.ok()) return s;
+  }
   result->chosen_grasp = chosen.pose;
 
   startPhase(Phase::kGrasp);
@@ -509,6 +555,167 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
   s = verdict(lifted);
   endPhase(result);
   return s;
+}
+
+// --- clear_table ---------------------------------------------------------------------------------------------
+
+PickExecutive::Status PickExecutive::carry(const geometry_msgs::PoseStamped& target, double speed,
+                                           const std::string& what) {
+  reactive_tactile::MoveGripperGoal goal;
+  goal.target_pose = target;
+  goal.target_pose.header.stamp = ros::Time::now();
+  goal.speed = speed;
+  goal.stop_on_contact = false;  // holding an object: it touches the fingers all the way
+  goal.max_contact_force = max_contact_force_;
+  move_client_->sendGoal(goal);
+  Status s = waitDone(*move_client_, what, move_timeout_, PickupResult::MOTION_BLOCKED);
+  if (!s.ok()) return s;
+  const auto r = move_client_->getResult();
+  if (!r->final_pose.header.frame_id.empty()) last_pose_ = r->final_pose;
+  if (r->outcome != reactive_tactile::MoveGripperResult::REACHED)
+    return {PickupResult::MOTION_BLOCKED, what + ": " + moveOutcomeName(r->outcome) + ": " + r->message};
+  return {};
+}
+
+PickExecutive::Status PickExecutive::dropIntoBin() {
+  if (last_pose_.header.frame_id.empty()) return {PickupResult::MOTION_BLOCKED, "bin: hand pose unknown"};
+  const Eigen::Isometry3d hand = fromMsg(last_pose_.pose);
+  // The object sits between the fingertips: bring that point over the bin, orientation unchanged.
+  const Eigen::Vector3d tip_offset = hand.linear() * Eigen::Vector3d(workspace_.fingertip_offset, 0, 0);
+  Eigen::Isometry3d up = hand;
+  up.translation().z() = std::max(hand.translation().z(), carry_height_);
+  Status s = carry(toMsg(up, last_pose_.header.frame_id), transfer_speed_, "up to carry height");
+  if (!s.ok()) return s;
+  Eigen::Isometry3d over = up;
+  over.translation().head<2>() = bin_position_.head<2>() - tip_offset.head<2>();
+  s = carry(toMsg(over, last_pose_.header.frame_id), transfer_speed_, "over the bin");
+  if (!s.ok()) return s;
+  Eigen::Isometry3d low = over;
+  low.translation().z() = std::min(over.translation().z(), bin_position_.z() - tip_offset.z());
+  if (low.translation().z() < over.translation().z() - 1e-3) {
+    s = carry(toMsg(low, last_pose_.header.frame_id), transfer_speed_, "down into the bin");
+    if (!s.ok()) return s;
+  }
+  reactive_tactile::GripperCommandResult g;
+  s = commandGripper(max_gap_, max_contact_force_, &g);
+  if (!s.ok()) return s;
+  return carry(toMsg(over, last_pose_.header.frame_id), transfer_speed_, "up from the bin");
+}
+
+PickExecutive::Status PickExecutive::retreat() {
+  reactive_tactile::GripperCommandResult g;
+  Status s = commandGripper(max_gap_, max_contact_force_, &g);
+  if (!s.ok() || last_pose_.header.frame_id.empty()) return s;
+  Eigen::Isometry3d up = fromMsg(last_pose_.pose);
+  if (up.translation().z() >= carry_height_ - 1e-3) return {};
+  up.translation().z() = carry_height_;
+  return carry(toMsg(up, last_pose_.header.frame_id), transfer_speed_, "retreat up");
+}
+
+PickExecutive::Status PickExecutive::approachFromAbove(const geometry_msgs::PoseStamped& pregrasp) {
+  geometry_msgs::PoseStamped above = pregrasp;
+  above.pose.position.z = std::max(pregrasp.pose.position.z, carry_height_);
+  reactive_tactile::MoveGripperResult m;
+  Status s = move(above, true, "move above the pregrasp", &m);
+  if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
+    s = {PickupResult::MOTION_BLOCKED, "move above the pregrasp: " + moveOutcomeName(m.outcome) + ": " + m.message};
+  return s;
+}
+
+void PickExecutive::executeClear(const ClearTableGoalConstPtr& goal) {
+  std::lock_guard<std::mutex> busy(run_mutex_);
+  clearing_ = true;
+  clear_feedback_ = ClearTableFeedback();
+  const ros::Time start = ros::Time::now();
+  ClearTableResult result;
+  clear(*goal, &result);
+  result.total_time = (ros::Time::now() - start).toSec();
+  clearing_ = false;
+  ROS_INFO("pick_executive: clear_table: %s (%d objects dropped in %zu attempts, %.1f s)",
+           result.stop_message.c_str(), result.objects_dropped, result.attempts.size(), result.total_time);
+  if (result.stop_code == ClearTableResult::PREEMPTED)
+    clear_server_->setPreempted(result, result.stop_message);
+  else if (result.stop_code == ClearTableResult::INVALID_GOAL || result.stop_code == ClearTableResult::BIN_FAILED)
+    clear_server_->setAborted(result, result.stop_message);
+  else
+    clear_server_->setSucceeded(result, result.stop_message);
+}
+
+void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) {
+  const int max_failures = goal.max_consecutive_failures > 0 ? goal.max_consecutive_failures : max_consecutive_failures_;
+  const int max_attempts = goal.max_attempts > 0 ? goal.max_attempts : max_attempts_;
+  PickupGoal pickup;
+  pickup.pregrasp = goal.pregrasp;
+  pickup.use_global = goal.use_global;
+  pickup.use_reactive = goal.use_reactive;
+  pickup.skip_local = goal.skip_local;
+  pickup.lift_height = goal.lift_height == 0.0 ? clear_lift_ : goal.lift_height;
+  auto stop = [result](int32_t code, const std::string& message) {
+    result->stop_code = code;
+    result->stop_message = message;
+  };
+  if (goal.pregrasp != PickupGoal::TOP && goal.pregrasp != PickupGoal::SIDE)
+    return stop(ClearTableResult::INVALID_GOAL,
+                "pregrasp must be TOP (0) or SIDE (1), not " + std::to_string(goal.pregrasp));
+  if (goal.max_consecutive_failures < 0 || goal.max_attempts < 0)
+    return stop(ClearTableResult::INVALID_GOAL, "max_consecutive_failures and max_attempts must not be negative");
+  geometry_msgs::PoseStamped pregrasp;
+  Status s = pregraspOf(pickup, &pregrasp);
+  if (!s.ok()) return stop(ClearTableResult::INVALID_GOAL, s.message);
+
+  int failures = 0;
+  for (int attempt = 1; attempt <= max_attempts; ++attempt) {
+    clear_feedback_.attempt = attempt;
+    PickupResult r;
+    // From the bin (or a failed grasp) the way to the pregrasp goes over the objects.
+    s = attempt == 1 ? Status() : approachFromAbove(pregrasp);
+    if (s.ok()) s = run(pickup, &r);
+    r.success = s.ok();
+    r.error_code = s.code;
+    r.error_message = s.message;
+    if (s.code == PickupResult::INVALID_GOAL) return stop(ClearTableResult::INVALID_GOAL, s.message);
+    if (s.code == PickupResult::PREEMPTED) {
+      result->attempts.push_back(r);
+      return stop(ClearTableResult::PREEMPTED, s.message);
+    }
+    bool dropped = false;
+    if (s.ok()) {
+      const Status b = dropIntoBin();
+      if (b.code == PickupResult::PREEMPTED) {
+        result->attempts.push_back(r);
+        return stop(ClearTableResult::PREEMPTED, b.message);
+      }
+      if (!b.ok()) {
+        reactive_tactile::GripperCommandResult g;
+        commandGripper(max_gap_, max_contact_force_, &g);  // let go where the hand is; best effort
+        result->attempts.push_back(r);
+        return stop(ClearTableResult::BIN_FAILED, b.message);
+      }
+      dropped = true;
+      ++result->objects_dropped;
+      failures = 0;
+    }
+    result->attempts.push_back(r);
+    clear_feedback_.objects_dropped = result->objects_dropped;
+    clear_feedback_.attempt_done = true;
+    clear_feedback_.last = r;
+    clear_server_->publishFeedback(clear_feedback_);
+    ROS_INFO("pick_executive: clear_table attempt %d: %s", attempt, dropped ? "dropped into the bin" : s.message.c_str());
+    if (dropped) continue;
+    // Nothing (graspable) seen from the pregrasp itself: the table is clear as far as the camera can tell. After a
+    // move to a new pregrasp something had been seen, so a failure there is a failed pickup.
+    const bool from_pregrasp = std::find(r.phase_names.begin(), r.phase_names.end(), "MOVE_TO_NEW_PREGRASP") ==
+                               r.phase_names.end();
+    if (from_pregrasp && (s.code == PickupResult::NOTHING_SEEN || s.code == PickupResult::NO_VIABLE_GRASP))
+      return stop(ClearTableResult::CLEARED, "nothing graspable seen: " + s.message);
+    if (++failures >= max_failures)
+      return stop(ClearTableResult::TOO_MANY_FAILURES,
+                  std::to_string(failures) + " pickups in a row failed, the last: " + s.message);
+    const Status back = retreat();
+    if (back.code == PickupResult::PREEMPTED) return stop(ClearTableResult::PREEMPTED, back.message);
+    if (!back.ok()) ROS_WARN("pick_executive: clear_table: %s", back.message.c_str());
+  }
+  stop(ClearTableResult::MAX_ATTEMPTS, std::to_string(max_attempts) + " pickups made");
 }
 
 }  // namespace pick_executive

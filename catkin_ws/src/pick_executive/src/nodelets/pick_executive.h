@@ -5,6 +5,7 @@
  */
 #pragma once
 
+#include "pick_executive/ClearTableAction.h"
 #include "pick_executive/PickupAction.h"
 #include "pick_executive/pick_core.h"
 
@@ -19,6 +20,7 @@
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
 
+#include <atomic>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -28,10 +30,12 @@
 namespace pick_executive {
 
 /**
- * @brief Serves `pickup`: one goal at a time (a new goal preempts the running one at its next wait).
+ * @brief Serves `pickup` and `clear_table`: one goal at a time (a new goal on the same action preempts the running one
+ * at its next wait).
  *
  * Interfaces (relative to the node's namespace):
- *  - action server `pickup` (Pickup);
+ *  - action servers `pickup` (Pickup) and `clear_table` (ClearTable: pickups until the table is clear, each held
+ *    object dropped into the bin at `~bin_position`); one goal of either runs at a time, the other waits;
  *  - action clients `move_gripper`, `gripper_command` (reactive_tactile), `adjust_grasp` (grasp_adjust),
  *    `reactive_grasp` (reactive_tactile), made on the first goal: actionlib's client constructor blocks until ROS
  *    time is valid, which in `onInit` would block a nodelet manager that has still to load the simulator;
@@ -60,6 +64,17 @@ class PickExecutive {
   };
 
   void execute(const PickupGoalConstPtr& goal);
+  void executeClear(const ClearTableGoalConstPtr& goal);
+  /// The clear_table loop; fills @p result except total_time.
+  void clear(const ClearTableGoal& goal, ClearTableResult* result);
+  /// Carries the held object from the hand's last pose over the bin, releases it, and rises back to carry height.
+  Status dropIntoBin();
+  /// After a failed pickup: opens the hand and rises straight up to carry height (out of the clutter).
+  Status retreat();
+  /// Guarded move to @p pregrasp's x, y at carry height (the way back from the bin goes above the objects).
+  Status approachFromAbove(const geometry_msgs::PoseStamped& pregrasp);
+  /// The pregrasp a goal names (TOP, SIDE, GIVEN), or INVALID_GOAL.
+  Status pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) const;
   Status run(const PickupGoal& goal, PickupResult* result);
   void startPhase(Phase phase);
   void endPhase(PickupResult* result);
@@ -82,6 +97,8 @@ class PickExecutive {
   Status graspReactive(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
   Status graspPlain(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
   Status verdict(const ros::Time& after);
+  /// Move without stopping on light contacts (force limit ~max_contact_force), at @p speed.
+  Status carry(const geometry_msgs::PoseStamped& target, double speed, const std::string& what);
 
   void onCloud(const sensor_msgs::PointCloud2ConstPtr& msg);
   void onJointStates(const sensor_msgs::JointStateConstPtr& msg);
@@ -99,6 +116,10 @@ class PickExecutive {
   double server_timeout_ = 30.0, move_timeout_ = 60.0, gripper_timeout_ = 30.0, cloud_timeout_ = 20.0;
   double adjust_timeout_ = 20.0, grasp_timeout_ = 120.0, state_timeout_ = 10.0;
   int pad_margin_ = 225, baseline_samples_ = 10;
+  // clear_table (config/pick_executive.yaml).
+  Eigen::Vector3d bin_position_{0.6, -0.65, 0.8};
+  double carry_height_ = 1.25, transfer_speed_ = 0.25, clear_lift_ = 0.1;
+  int max_consecutive_failures_ = 2, max_attempts_ = 20;
   std::vector<std::string> finger_joints_;
 
   std::unique_ptr<MoveClient> move_client_;
@@ -114,9 +135,14 @@ class PickExecutive {
   std::deque<reactive_tactile::PressureStateConstPtr> pressure_;  // recent samples, oldest first
   std::vector<int16_t> l_baseline_, r_baseline_;
 
+  std::mutex run_mutex_;                 // one goal (pickup or clear_table) moves the hand at a time
+  std::atomic<bool> clearing_{false};    // a clear_table goal is running: feedback and preempts are its
+  geometry_msgs::PoseStamped last_pose_;  // palm pose of the last move or grasp result (empty frame: unknown)
+  ClearTableFeedback clear_feedback_;
   Phase phase_ = Phase::kMoveToPregrasp;
   ros::Time phase_start_;
   std::unique_ptr<actionlib::SimpleActionServer<PickupAction>> server_;
+  std::unique_ptr<actionlib::SimpleActionServer<ClearTableAction>> clear_server_;
 };
 
 }  // namespace pick_executive

@@ -72,12 +72,26 @@ struct TableDescription {
   double friction = 1.0;                             ///< friction factor (see ObjectDescription::friction)
 };
 
+/// The bin beside the table that clear_table drops objects into: a static open box (bottom and four walls, 1 cm
+/// thick) standing on the floor (z = 0), on the robot's right of the table by default.
+struct BinDescription {
+  bool enabled = true;
+  Eigen::Vector2d centre = Eigen::Vector2d(0.0, -0.65);  ///< m, x, y; parseScene: table centre, 0.25 m past its -y edge
+  Eigen::Vector2d size = Eigen::Vector2d(0.36, 0.36);    ///< m, inner x and y extents
+  double rim_height = 0.55;                              ///< m, z of the walls' top (below the table top)
+  double depth = 0.25;                                   ///< m, inner depth (rim to the bottom's top face)
+};
+
 struct SceneDescription {
   std::string source;  ///< file it came from
   TableDescription table;
+  BinDescription bin;
   std::vector<ObjectDescription> objects;
   double settle_time = 0.0;  ///< s of simulation before the scene starts (objects come to rest)
 };
+
+/// The bin's default for @p table: same x as its centre, 0.25 m past its -y edge (the robot's right).
+BinDescription defaultBin(const TableDescription& table);
 
 /// Parses a scene file. Throws SceneError naming the file, the object (index and name) and the field.
 SceneDescription loadSceneFile(const std::string& path);

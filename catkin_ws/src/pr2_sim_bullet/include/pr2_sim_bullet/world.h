@@ -95,6 +95,16 @@ struct FingertipContact {
   std::string body;                                  ///< what it touches
 };
 
+/// Where an object is, for evaluation (ground truth, never given to the stack).
+enum class ObjectLocation {
+  kOnTable,    ///< its centre over the table, less than kOnTableHeight above it, not touching the fingertips
+  kInBin,      ///< its centre inside the bin
+  kElsewhere,  ///< in the hand, on the floor, or in the air
+};
+
+/// m above the table top an object's centre may be and still count as on the table (a 30 cm bottle standing).
+constexpr double kOnTableHeight = 0.3;
+
 /**
  * @brief The simulated world. load() builds a new Bullet world from a scene and swaps it in only if it is valid,
  * so a bad scene leaves the running one untouched.
@@ -120,6 +130,8 @@ class World {
   /// world_from_object of a named object; throws std::out_of_range for an unknown name.
   Eigen::Isometry3d objectPose(const std::string& name) const;
   Eigen::Vector3d objectLinearVelocity(const std::string& name) const;
+  /// Where the named object is now; throws std::out_of_range for an unknown name.
+  ObjectLocation objectLocation(const std::string& name) const;
   /// Everything to draw: the table, the objects and the hand's links, at their current poses.
   std::vector<VisualPart> visuals() const;
   /// First hit of the segment @p from -> @p to with any body; false when it hits nothing. For tests that check

@@ -124,11 +124,14 @@ Simulator::Simulator(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   } catch (const SceneError& e) {
     ROS_ERROR("simulator: %s; starting with an empty table", e.what());
   }
-  // Home: the paper's top pregrasp over the table centre, fingertips 18 cm above the table (G x pointing down).
+  // Home: over the table centre, G x pointing down, fingertips ~home_clearance above the table: by default the
+  // paper's top pregrasp (0.18 m); scenes with taller objects (a 19 cm bottle) need the hand higher, or the load
+  // is refused because hand and object would start interpenetrating.
+  const double home_clearance = positiveParam(pnh_, "home_clearance", 0.18);
   Eigen::Isometry3d home = Eigen::Isometry3d::Identity();
   home.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  home.translation() =
-      Eigen::Vector3d(scene_.table.centre.x(), scene_.table.centre.y(), scene_.table.height + 0.18 + 0.186);
+  home.translation() = Eigen::Vector3d(scene_.table.centre.x(), scene_.table.centre.y(),
+                                       scene_.table.height + home_clearance + 0.186);
   try {
     world_->setGripper(loadGripperUrdf(urdf_path), home);
     world_->load(scene_);
@@ -464,6 +467,10 @@ bool Simulator::onGetPoses(GetObjectPoses::Request&, GetObjectPoses::Response& r
   for (const std::string& name : world_->objectNames()) {
     res.names.push_back(name);
     res.poses.push_back(toPose(world_->objectPose(name)));
+    const ObjectLocation where = world_->objectLocation(name);
+    res.location.push_back(where == ObjectLocation::kOnTable ? GetObjectPoses::Response::ON_TABLE
+                           : where == ObjectLocation::kInBin ? GetObjectPoses::Response::IN_BIN
+                                                             : GetObjectPoses::Response::ELSEWHERE);
   }
   return true;
 }

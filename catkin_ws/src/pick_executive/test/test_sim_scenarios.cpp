@@ -1,0 +1,168 @@
+// The pick executive on the whole simulated stack, one scene after another (rostest: test/sim_scenarios.test):
+// a SIDE pickup of the upright tea box, a pregrasp that looks past the table's edge (ends at the first
+// search, no hang), and clear_table on a three-object scene (all three end in the bin). The simulator's ground truth
+// (get_object_poses) judges the outcome; the executive never sees it.
+#include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
+#include <pick_executive/ClearTableAction.h>
+#include <pick_executive/PickupAction.h>
+#include <pr2_sim_bullet/GetObjectPoses.h>
+#include <pr2_sim_bullet/LoadScene.h>
+#include <ros/package.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+using PickupClient = actionlib::SimpleActionClient<pick_executive::PickupAction>;
+using ClearClient = actionlib::SimpleActionClient<pick_executive::ClearTableAction>;
+using pr2_sim_bullet::GetObjectPoses;
+
+GetObjectPoses::Response groundTruth() {
+  GetObjectPoses srv;
+  EXPECT_TRUE(ros::service::call("get_object_poses", srv));
+  return srv.response;
+}
+
+/// Sends @p goal and waits at most @p wall_timeout wall seconds; false (goal cancelled) when it did not finish.
+template <class Client, class Goal>
+bool sendAndWait(Client& client, const Goal& goal, double wall_timeout) {
+  client.sendGoal(goal);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_timeout);
+  while (ros::ok() && ros::WallTime::now() < end) {
+    if (client.getState().isDone()) return client.getResult() != nullptr;
+    ros::WallDuration(0.01).sleep();
+  }
+  client.cancelGoal();
+  return false;
+}
+
+void printPhases(const pick_executive::PickupResult& r) {
+  std::printf("  pickup: %s (%d: %s)\n", r.success ? "success" : "failure", r.error_code, r.error_message.c_str());
+  for (size_t i = 0; i < r.phase_names.size() && i < r.phase_times.size(); ++i)
+    std::printf("    %-22s %.2f s\n", r.phase_names[i].c_str(), r.phase_times[i]);
+}
+
+class SimScenarios : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60);
+    while ((!pickup_.isServerConnected() || !clear_.isServerConnected()) && ros::WallTime::now() < deadline)
+      ros::WallDuration(0.05).sleep();
+    ASSERT_TRUE(pickup_.isServerConnected()) << "no pickup server";
+    ASSERT_TRUE(clear_.isServerConnected()) << "no clear_table server";
+    ASSERT_TRUE(ros::service::waitForService("load_scene", ros::Duration(60)));
+    ASSERT_TRUE(ros::service::waitForService("get_object_poses", ros::Duration(60)));
+    // Goals stamped 0 (no /clock yet) would be dropped by the server as older than its last goal.
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(30);
+    while (ros::Time::now().isZero() && ros::WallTime::now() < end) ros::WallDuration(0.01).sleep();
+    ASSERT_FALSE(ros::Time::now().isZero()) << "no /clock";
+  }
+
+  void load(const std::string& scene) {
+    pr2_sim_bullet::LoadScene srv;
+    srv.request.path = ros::package::getPath("pr2_sim_bullet") + "/scenes/" + scene;
+    ASSERT_TRUE(ros::service::call("load_scene", srv));
+    ASSERT_TRUE(srv.response.success) << srv.response.message;
+  }
+
+  PickupClient pickup_{"pickup", true};
+  ClearClient clear_{"clear_table", true};
+};
+
+TEST_F(SimScenarios, SidePickupLiftsTheUprightTeaBox) {
+  load("tea_box_side.yaml");
+  const double z0 = groundTruth().poses.at(0).position.z;
+  pick_executive::PickupGoal goal;
+  goal.pregrasp = pick_executive::PickupGoal::SIDE;
+  goal.use_global = true;
+  goal.use_reactive = true;
+  goal.lift_height = 0.1;
+  ASSERT_TRUE(sendAndWait(pickup_, goal, 240)) << "no result within 240 s";
+  const auto r = pickup_.getResult();
+  printPhases(*r);
+  EXPECT_TRUE(r->success) << r->error_message;
+  const GetObjectPoses::Response truth = groundTruth();
+  EXPECT_NEAR(truth.poses.at(0).position.z - z0, 0.1, 0.03) << "the tea box did not rise with the hand";
+  EXPECT_EQ(truth.location.at(0), GetObjectPoses::Response::ELSEWHERE) << "in the hand, not on the table";
+  // A side grasp: the chosen pose's Gx stays horizontal-ish (within 45 deg).
+  const auto& q = r->chosen_grasp.pose.orientation;
+  const double gx_z = 2.0 * (q.x * q.z - q.w * q.y);  // z component of the rotation's first column
+  EXPECT_LT(std::abs(gx_z), std::sqrt(0.5)) << "not a side grasp";
+}
+
+TEST_F(SimScenarios, PregraspLookingPastTheTableEndsAtTheFirstSearch) {
+  // The can stays at the centre; the hand looks down 30 cm beyond the table's far edge (x = 1.2), where the floor is
+  // out of the stereo range: the only points are the hand's own fingers, which grasp_adjust removes.
+  load("soup_can.yaml");
+  pick_executive::PickupGoal goal;
+  goal.pregrasp = pick_executive::PickupGoal::GIVEN;
+  goal.given_pregrasp.header.frame_id = "base_footprint";
+  goal.given_pregrasp.pose.position.x = 1.5;
+  goal.given_pregrasp.pose.position.y = 0.0;
+  goal.given_pregrasp.pose.position.z = 0.75 + 0.18 + 0.186;  // fingertips 18 cm above the table, Gx down
+  goal.given_pregrasp.pose.orientation.y = std::sqrt(0.5);
+  goal.given_pregrasp.pose.orientation.w = std::sqrt(0.5);
+  goal.use_global = true;
+  goal.use_reactive = true;
+  const ros::WallTime t0 = ros::WallTime::now();
+  ASSERT_TRUE(sendAndWait(pickup_, goal, 120)) << "hang: no result within 120 s";
+  const auto r = pickup_.getResult();
+  printPhases(*r);
+  std::printf("  nothing seen after %.1f s wall\n", (ros::WallTime::now() - t0).toSec());
+  EXPECT_FALSE(r->success);
+  // Known gap: stereo mismatches at the edges of the hand's own fingers survive grasp_adjust's hand filter, so the
+  // search may still find "points" and report NO_VIABLE_GRASP instead of NOTHING_SEEN. Either way it must end at
+  // the first search from the pregrasp, before any other motion (clear_table reads both as "nothing graspable").
+  EXPECT_TRUE(r->error_code == pick_executive::PickupResult::NOTHING_SEEN ||
+              r->error_code == pick_executive::PickupResult::NO_VIABLE_GRASP)
+      << r->error_code << ": " << r->error_message;
+  const std::vector<std::string> expected{"MOVE_TO_PREGRASP", "SENSE", "GLOBAL_SEARCH"};
+  EXPECT_EQ(r->phase_names, expected);
+  EXPECT_EQ(groundTruth().location.at(0), GetObjectPoses::Response::ON_TABLE) << "the can was not touched";
+}
+
+TEST_F(SimScenarios, ClearTableDropsAllThreeObjectsIntoTheBin) {
+  load("clutter_top_3.yaml");
+  const GetObjectPoses::Response before = groundTruth();
+  ASSERT_EQ(before.names.size(), 3u);
+  pick_executive::ClearTableGoal goal;
+  goal.pregrasp = pick_executive::PickupGoal::TOP;
+  goal.use_global = true;
+  goal.use_reactive = true;
+  int feedback_attempts = 0;
+  clear_.sendGoal(
+      goal, ClearClient::SimpleDoneCallback(), ClearClient::SimpleActiveCallback(),
+      [&](const pick_executive::ClearTableFeedbackConstPtr& fb) { feedback_attempts += fb->attempt_done ? 1 : 0; });
+  const ros::WallTime t0 = ros::WallTime::now();
+  const ros::WallTime end = t0 + ros::WallDuration(600);
+  while (ros::ok() && ros::WallTime::now() < end && !clear_.getState().isDone()) ros::WallDuration(0.05).sleep();
+  ASSERT_TRUE(clear_.getState().isDone()) << "clear_table did not finish within 600 s";
+  const auto r = clear_.getResult();
+  ASSERT_TRUE(r);
+  std::printf("clear_table: %d (%s), %d dropped in %zu attempts, %.1f s simulated, %.1f s wall\n", r->stop_code,
+              r->stop_message.c_str(), r->objects_dropped, r->attempts.size(), r->total_time,
+              (ros::WallTime::now() - t0).toSec());
+  for (const auto& a : r->attempts) printPhases(a);
+  const GetObjectPoses::Response after = groundTruth();
+  for (size_t i = 0; i < after.names.size(); ++i)
+    EXPECT_EQ(after.location.at(i), GetObjectPoses::Response::IN_BIN) << after.names[i] << " not in the bin";
+  EXPECT_EQ(r->stop_code, pick_executive::ClearTableResult::CLEARED) << r->stop_message;
+  EXPECT_EQ(r->objects_dropped, 3);
+  EXPECT_EQ(feedback_attempts, static_cast<int>(r->attempts.size())) << "one attempt_done feedback per attempt";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_sim_scenarios");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
