@@ -11,6 +11,7 @@ add_compile_options(-Wall -Wextra -Werror)
 find_package(catkin REQUIRED COMPONENTS actionlib actionlib_msgs geometry_msgs grasp_adjust message_generation nodelet
   pluginlib reactive_tactile roscpp sensor_msgs tf2_eigen)
 find_package(Eigen3 REQUIRED)
+catkin_python_setup()
 
 add_action_files(FILES ClearTable.action Pickup.action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs)
@@ -40,6 +41,8 @@ install(TARGETS pick_executive_core pick_executive_nodelets
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The experiment runner (experiments of the paper, reports, the main demo).
+catkin_install_python(PROGRAMS scripts/run_experiments DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -47,6 +50,8 @@ if(CATKIN_ENABLE_TESTING)
   # The simulator only for the tests (it does not depend on this package: no cycle).
   find_package(pr2_sim_bullet REQUIRED)
   roslaunch_add_file_check(launch)
+  # The runner's report maths, scene generation and figures (plain Python, no ROS master).
+  catkin_add_nosetests(test/test_experiments.py)
   catkin_add_gtest(${PROJECT_NAME}_test_core test/test_pick_core.cpp)
   target_link_libraries(${PROJECT_NAME}_test_core pick_executive_core gtest_main)
   # The whole stack in the simulator: a TOP pickup of the soup can with global search and the reactive grasp.

@@ -28,12 +28,20 @@
   <depend>eigen</depend>
   <!-- launch/sim_pipeline.launch starts the stereo chain and the simulator -->
   <exec_depend>gripper_stereo_driver</exec_depend>
+  <!-- the experiment runner (scripts/run_experiments) -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rospkg</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>pr2_sim_bullet</exec_depend>
 
   <test_depend>pr2_sim_bullet</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>python3-nose</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

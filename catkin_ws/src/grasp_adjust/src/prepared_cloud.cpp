@@ -202,7 +202,8 @@ PreparedCloud::Ptr prepareCloud(const pcl::PointCloud<pcl::PointXYZ>& sensor_clo
 
 size_t removeHandPoints(pcl::PointCloud<pcl::PointXYZ>& cloud, const GripperModel& model,
                         const Eigen::Isometry3f& gripper_from_sensor, float padding) {
-  const std::array<Box, 3> hand{model.box(BoxId::kPalm).inflated(padding), model.box(BoxId::kLeftFinger).inflated(padding),
+  const std::array<Box, 3> hand{model.box(BoxId::kPalm).inflated(padding),
+                                model.box(BoxId::kLeftFinger).inflated(padding),
                                 model.box(BoxId::kRightFinger).inflated(padding)};
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
   size_t removed = 0;

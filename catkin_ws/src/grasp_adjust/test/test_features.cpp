@@ -230,11 +230,11 @@ TEST(PreparedCloud, HandPointsAreRemovedAndTheRestKept) {
     const Eigen::Vector3f s = gripper_from_sensor.inverse() * Eigen::Vector3f(x, y, z);
     cloud.push_back(pcl::PointXYZ(s.x(), s.y(), s.z()));
   };
-  addAtG(0.16f, 0.06f, 0.f);     // on the left finger
-  addAtG(0.16f, -0.06f, 0.005f); // on the right finger
-  addAtG(0.190f, 0.06f, 0.f);    // 5 mm past the fingertip: inside the 1 cm padding
-  addAtG(0.16f, 0.f, 0.f);       // between the fingers: an object, kept
-  addAtG(0.30f, 0.06f, 0.f);     // far ahead of the left finger, kept
+  addAtG(0.16f, 0.06f, 0.f);      // on the left finger
+  addAtG(0.16f, -0.06f, 0.005f);  // on the right finger
+  addAtG(0.190f, 0.06f, 0.f);     // 5 mm past the fingertip: inside the 1 cm padding
+  addAtG(0.16f, 0.f, 0.f);        // between the fingers: an object, kept
+  addAtG(0.30f, 0.06f, 0.f);      // far ahead of the left finger, kept
   cloud.push_back(pcl::PointXYZ(std::nanf(""), 0.f, 0.f));
   EXPECT_EQ(removeHandPoints(cloud, model, gripper_from_sensor, 0.01f), 3u);
   EXPECT_FALSE(std::isfinite(cloud[0].x));

@@ -41,7 +41,8 @@ state_timeout: 10.0              # joint_states / pressure after the lift, press
 bin_position: [0.6, -0.65, 0.8]  # where the held object (the point between the fingertips) is released: over the
                                  # simulator's default bin (centre [0.6, -0.65], rim at 0.55 m), 25 cm above its rim
 carry_height: 1.25               # z of the palm (frame G) for moves over the objects (to and from the bin)
-transfer_speed: 0.25             # m/s of the carrying moves (unguarded, ~max_contact_force limit)
+transfer_speed: 0.1              # m/s of the carrying moves (unguarded, ~max_contact_force limit; faster, a 0.37 kg can
+                                 # pulls on the hand beyond the limit and the move ends BLOCKED)
 clear_lift: 0.1                  # lift_height of each pickup when the clear_table goal gives 0
 max_consecutive_failures: 2      # failed pickups in a row that end clear_table (goal's 0)
 max_attempts: 20                 # pickups at most (goal's 0)

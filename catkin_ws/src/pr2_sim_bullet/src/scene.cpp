@@ -197,8 +197,10 @@ SceneDescription parseScene(const std::string& text, const std::string& source) 
         if (!b.IsMap()) throw SceneError(where + ": expected a map or 'none'");
         checkKeys(b, {"centre", "size", "rim_height", "depth"}, where);
         if (b["centre"]) {
-          if (!b["centre"].IsSequence() || b["centre"].size() != 2) throw SceneError(where + ".centre: expected [x, y]");
-          scene.bin.centre = {number(b["centre"][0], where + ".centre[0]"), number(b["centre"][1], where + ".centre[1]")};
+          if (!b["centre"].IsSequence() || b["centre"].size() != 2)
+            throw SceneError(where + ".centre: expected [x, y]");
+          scene.bin.centre = {number(b["centre"][0], where + ".centre[0]"),
+                              number(b["centre"][1], where + ".centre[1]")};
         }
         if (b["size"]) {
           if (!b["size"].IsSequence() || b["size"].size() != 2) throw SceneError(where + ".size: expected [x, y]");

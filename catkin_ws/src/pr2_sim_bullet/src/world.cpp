@@ -309,11 +309,13 @@ std::vector<BinPart> binParts(const BinDescription& bin) {
   const double bottom_top = bin.rim_height - bin.depth;
   const Eigen::Vector3d c(bin.centre.x(), bin.centre.y(), 0.0);
   const double ox = 0.5 * bin.size.x() + 0.5 * kWall, oy = 0.5 * bin.size.y() + 0.5 * kWall;
-  auto at = [&](double x, double y, double z) { return Eigen::Isometry3d(Eigen::Translation3d(c + Eigen::Vector3d(x, y, z))); };
+  auto at = [&](double x, double y, double z) {
+    return Eigen::Isometry3d(Eigen::Translation3d(c + Eigen::Vector3d(x, y, z)));
+  };
   std::vector<BinPart> parts;
   // The bottom is a solid block down to the floor, so the bin needs no legs.
-  parts.push_back({Eigen::Vector3d(bin.size.x() + 2 * kWall, bin.size.y() + 2 * kWall, bottom_top),
-                   at(0, 0, 0.5 * bottom_top)});
+  parts.push_back(
+      {Eigen::Vector3d(bin.size.x() + 2 * kWall, bin.size.y() + 2 * kWall, bottom_top), at(0, 0, 0.5 * bottom_top)});
   const double wall_z = bottom_top + 0.5 * bin.depth;
   parts.push_back({Eigen::Vector3d(kWall, bin.size.y() + 2 * kWall, bin.depth), at(-ox, 0, wall_z)});
   parts.push_back({Eigen::Vector3d(kWall, bin.size.y() + 2 * kWall, bin.depth), at(ox, 0, wall_z)});

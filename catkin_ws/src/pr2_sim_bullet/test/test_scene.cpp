@@ -125,27 +125,30 @@ TEST(World, InterpenetratingSceneIsRejectedAndTheOldOneKept) {
 }
 
 TEST(World, LibraryScenesLoadAndSettleOnTheTable) {
-  const std::string dir = std::string(SCENES_DIR);
-  DIR* d = opendir(dir.c_str());
-  ASSERT_NE(d, nullptr) << dir;
   int count = 0;
-  while (dirent* e = readdir(d)) {
-    const std::string name = e->d_name;
-    if (name.size() < 5 || name.substr(name.size() - 5) != ".yaml") continue;
-    ++count;
-    SCOPED_TRACE(name);
-    World world;
-    const SceneDescription s = loadSceneFile(dir + "/" + name);
-    ASSERT_NO_THROW(world.load(s));
-    world.step(240);
-    for (const ObjectDescription& o : s.objects) {
-      const Eigen::Isometry3d p = world.objectPose(o.name);
-      EXPECT_GT(p.translation().z(), s.table.height) << o.name;
-      EXPECT_LT(world.objectLinearVelocity(o.name).norm(), 0.01) << o.name << " still moving";
+  // scenes/ and its paper_clutter/ set (the 15 clutter scenes of the paper's experiment 3).
+  for (const std::string sub : {"", "/paper_clutter"}) {
+    const std::string dir = std::string(SCENES_DIR) + sub;
+    DIR* d = opendir(dir.c_str());
+    ASSERT_NE(d, nullptr) << dir;
+    while (dirent* e = readdir(d)) {
+      const std::string name = e->d_name;
+      if (name.size() < 5 || name.substr(name.size() - 5) != ".yaml") continue;
+      ++count;
+      SCOPED_TRACE(name);
+      World world;
+      const SceneDescription s = loadSceneFile(dir + "/" + name);
+      ASSERT_NO_THROW(world.load(s));
+      world.step(240);
+      for (const ObjectDescription& o : s.objects) {
+        const Eigen::Isometry3d p = world.objectPose(o.name);
+        EXPECT_GT(p.translation().z(), s.table.height) << o.name;
+        EXPECT_LT(world.objectLinearVelocity(o.name).norm(), 0.01) << o.name << " still moving";
+      }
     }
+    closedir(d);
   }
-  closedir(d);
-  EXPECT_GE(count, 5);
+  EXPECT_GE(count, 5 + 15);
 }
 
 TEST(Scene, MeshObjectsAndTheirErrors) {

@@ -69,8 +69,8 @@ AdjustGraspServer::AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   diagnostics_.add("grasp adjustment", this, &AdjustGraspServer::diagnose);
   diag_timer_ = nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.force_update(); });
   action_server_.start();
-  ROS_INFO("grasp_adjust: serving %s in working frame '%s'",
-           nh_.resolveName("adjust_grasp").c_str(), working_frame_.c_str());
+  ROS_INFO("grasp_adjust: serving %s in working frame '%s'", nh_.resolveName("adjust_grasp").c_str(),
+           working_frame_.c_str());
 }
 
 void AdjustGraspServer::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud) {
@@ -190,7 +190,8 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     try {
       const Eigen::Isometry3d gripper_from_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(
           self_frame_, cloud->header.frame_id, cloud->header.stamp, ros::Duration(tf_timeout_)));
-      if (removeHandPoints(sensor_cloud, model_, gripper_from_sensor.cast<float>(), static_cast<float>(self_padding_)) > 0)
+      if (removeHandPoints(sensor_cloud, model_, gripper_from_sensor.cast<float>(), static_cast<float>(self_padding_)) >
+          0)
         sensor_cloud.is_dense = false;
     } catch (const tf2::TransformException& e) {
       return fail(AdjustGraspResult::TF_ERROR, "cannot transform the cloud to ~self_frame '" + self_frame_ +
@@ -213,7 +214,8 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     return fail(AdjustGraspResult::EMPTY_CLOUD,
                 "no points near the intended grasp: " + std::to_string(st.finite_points) + " finite, " +
                     std::to_string(st.above_table) + " above the table, " + std::to_string(st.in_region) +
-                    " within reach of the search, " + std::to_string(st.outliers) + " of them isolated; check the pose, the table height and the cloud frame");
+                    " within reach of the search, " + std::to_string(st.outliers) +
+                    " of them isolated; check the pose, the table height and the cloud frame");
   }
   job.evaluator = std::make_unique<GraspEvaluator>(model_, prepared, frame, eval_params);
   job.outcome = search(*job.evaluator, mode, search_params, progress);

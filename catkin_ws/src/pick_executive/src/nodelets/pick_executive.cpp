@@ -99,11 +99,12 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("clear_lift", clear_lift_, clear_lift_);
   pnh_.param("max_consecutive_failures", max_consecutive_failures_, max_consecutive_failures_);
   pnh_.param("max_attempts", max_attempts_, max_attempts_);
-  if (!(transfer_speed_ > 0) || !std::isfinite(carry_height_) || !(clear_lift_ > 0) ||
-      max_consecutive_failures_ < 1 || max_attempts_ < 1) {
-    ROS_ERROR("pick_executive: ~transfer_speed and ~clear_lift must be positive, ~carry_height finite, "
-              "~max_consecutive_failures and ~max_attempts at least 1; using the defaults");
-    transfer_speed_ = 0.25;
+  if (!(transfer_speed_ > 0) || !std::isfinite(carry_height_) || !(clear_lift_ > 0) || max_consecutive_failures_ < 1 ||
+      max_attempts_ < 1) {
+    ROS_ERROR(
+        "pick_executive: ~transfer_speed and ~clear_lift must be positive, ~carry_height finite, "
+        "~max_consecutive_failures and ~max_attempts at least 1; using the defaults");
+    transfer_speed_ = 0.1;
     carry_height_ = 1.25;
     clear_lift_ = 0.1;
     max_consecutive_failures_ = 2;
@@ -472,7 +473,8 @@ PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry
     *pregrasp = goal.given_pregrasp;
     return {};
   }
-  return {PickupResult::INVALID_GOAL, "unknown pregrasp " + std::to_string(goal.pregrasp) + " (TOP 0, SIDE 1, GIVEN 2)"};
+  return {PickupResult::INVALID_GOAL,
+          "unknown pregrasp " + std::to_string(goal.pregrasp) + " (TOP 0, SIDE 1, GIVEN 2)"};
 }
 
 PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* result) {
@@ -631,8 +633,8 @@ void PickExecutive::executeClear(const ClearTableGoalConstPtr& goal) {
   clear(*goal, &result);
   result.total_time = (ros::Time::now() - start).toSec();
   clearing_ = false;
-  ROS_INFO("pick_executive: clear_table: %s (%d objects dropped in %zu attempts, %.1f s)",
-           result.stop_message.c_str(), result.objects_dropped, result.attempts.size(), result.total_time);
+  ROS_INFO("pick_executive: clear_table: %s (%d objects dropped in %zu attempts, %.1f s)", result.stop_message.c_str(),
+           result.objects_dropped, result.attempts.size(), result.total_time);
   if (result.stop_code == ClearTableResult::PREEMPTED)
     clear_server_->setPreempted(result, result.stop_message);
   else if (result.stop_code == ClearTableResult::INVALID_GOAL || result.stop_code == ClearTableResult::BIN_FAILED)
@@ -642,7 +644,8 @@ void PickExecutive::executeClear(const ClearTableGoalConstPtr& goal) {
 }
 
 void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) {
-  const int max_failures = goal.max_consecutive_failures > 0 ? goal.max_consecutive_failures : max_consecutive_failures_;
+  const int max_failures =
+      goal.max_consecutive_failures > 0 ? goal.max_consecutive_failures : max_consecutive_failures_;
   const int max_attempts = goal.max_attempts > 0 ? goal.max_attempts : max_attempts_;
   PickupGoal pickup;
   pickup.pregrasp = goal.pregrasp;
@@ -700,12 +703,13 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
     clear_feedback_.attempt_done = true;
     clear_feedback_.last = r;
     clear_server_->publishFeedback(clear_feedback_);
-    ROS_INFO("pick_executive: clear_table attempt %d: %s", attempt, dropped ? "dropped into the bin" : s.message.c_str());
+    ROS_INFO("pick_executive: clear_table attempt %d: %s", attempt,
+             dropped ? "dropped into the bin" : s.message.c_str());
     if (dropped) continue;
     // Nothing (graspable) seen from the pregrasp itself: the table is clear as far as the camera can tell. After a
     // move to a new pregrasp something had been seen, so a failure there is a failed pickup.
-    const bool from_pregrasp = std::find(r.phase_names.begin(), r.phase_names.end(), "MOVE_TO_NEW_PREGRASP") ==
-                               r.phase_names.end();
+    const bool from_pregrasp =
+        std::find(r.phase_names.begin(), r.phase_names.end(), "MOVE_TO_NEW_PREGRASP") == r.phase_names.end();
     if (from_pregrasp && (s.code == PickupResult::NOTHING_SEEN || s.code == PickupResult::NO_VIABLE_GRASP))
       return stop(ClearTableResult::CLEARED, "nothing graspable seen: " + s.message);
     if (++failures >= max_failures)

@@ -118,7 +118,7 @@ class PickExecutive {
   int pad_margin_ = 225, baseline_samples_ = 10;
   // clear_table (config/pick_executive.yaml).
   Eigen::Vector3d bin_position_{0.6, -0.65, 0.8};
-  double carry_height_ = 1.25, transfer_speed_ = 0.25, clear_lift_ = 0.1;
+  double carry_height_ = 1.25, transfer_speed_ = 0.1, clear_lift_ = 0.1;
   int max_consecutive_failures_ = 2, max_attempts_ = 20;
   std::vector<std::string> finger_joints_;
 
@@ -135,8 +135,8 @@ class PickExecutive {
   std::deque<reactive_tactile::PressureStateConstPtr> pressure_;  // recent samples, oldest first
   std::vector<int16_t> l_baseline_, r_baseline_;
 
-  std::mutex run_mutex_;                 // one goal (pickup or clear_table) moves the hand at a time
-  std::atomic<bool> clearing_{false};    // a clear_table goal is running: feedback and preempts are its
+  std::mutex run_mutex_;                  // one goal (pickup or clear_table) moves the hand at a time
+  std::atomic<bool> clearing_{false};     // a clear_table goal is running: feedback and preempts are its
   geometry_msgs::PoseStamped last_pose_;  // palm pose of the last move or grasp result (empty frame: unknown)
   ClearTableFeedback clear_feedback_;
   Phase phase_ = Phase::kMoveToPregrasp;

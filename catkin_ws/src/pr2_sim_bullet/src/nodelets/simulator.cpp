@@ -130,8 +130,8 @@ Simulator::Simulator(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   const double home_clearance = positiveParam(pnh_, "home_clearance", 0.18);
   Eigen::Isometry3d home = Eigen::Isometry3d::Identity();
   home.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  home.translation() = Eigen::Vector3d(scene_.table.centre.x(), scene_.table.centre.y(),
-                                       scene_.table.height + home_clearance + 0.186);
+  home.translation() =
+      Eigen::Vector3d(scene_.table.centre.x(), scene_.table.centre.y(), scene_.table.height + home_clearance + 0.186);
   try {
     world_->setGripper(loadGripperUrdf(urdf_path), home);
     world_->load(scene_);
