@@ -13,6 +13,10 @@ side_standoff: 0.15              # fingertips this far before the workspace cent
 backoff: 0.10                    # pregrasp = grasp backed off along Gx (design notes section 2)
 
 # --- Motion and grasp ---
+carry_height: 1.25               # z of the palm (frame G) for moves over the objects: to every pregrasp, to and from
+                                 # the bin (fingertips ~6 cm above a 25 cm object)
+approach_backoff: 0.2            # the way to a pregrasp: at carry height over the pregrasp backed off this far along its
+                                 # Gx, down there, then in (above a top pregrasp; the robot's side of a side one)
 move_speed: 0.1                  # m/s of free moves
 max_contact_force: 20.0          # N, reactive grasp force limit, plain close effort, lift force limit
 max_gap: 0.09                    # widest opening
@@ -40,9 +44,9 @@ state_timeout: 10.0              # joint_states / pressure after the lift, press
 # --- clear_table ---
 bin_position: [0.6, -0.65, 0.8]  # where the held object (the point between the fingertips) is released: over the
                                  # simulator's default bin (centre [0.6, -0.65], rim at 0.55 m), 25 cm above its rim
-carry_height: 1.25               # z of the palm (frame G) for moves over the objects (to and from the bin)
-transfer_speed: 0.1              # m/s of the carrying moves (unguarded, ~max_contact_force limit; faster, a 0.37 kg can
-                                 # pulls on the hand beyond the limit and the move ends BLOCKED)
+transfer_speed: 0.1              # m/s of the carrying moves (unguarded)
+carry_force: 60.0                # N, force limit of the carrying moves: a 0.37 kg can swinging in the hand pulls it
+                                 # beyond the grasp's 20 N and the move would end BLOCKED; only a collision stops it
 clear_lift: 0.1                  # lift_height of each pickup when the clear_table goal gives 0
 max_consecutive_failures: 2      # failed pickups in a row that end clear_table (goal's 0)
 max_attempts: 20                 # pickups at most (goal's 0)

@@ -95,6 +95,16 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   else
     ROS_ERROR("pick_executive: ~bin_position needs 3 finite values [x, y, z]; keeping the default");
   pnh_.param("carry_height", carry_height_, carry_height_);
+  pnh_.param("approach_backoff", approach_backoff_, approach_backoff_);
+  pnh_.param("carry_force", carry_force_, carry_force_);
+  if (!(carry_force_ > 0) || !std::isfinite(carry_force_)) {
+    ROS_ERROR("pick_executive: ~carry_force must be a positive force; using 60 N");
+    carry_force_ = 60.0;
+  }
+  if (!(approach_backoff_ >= 0) || !std::isfinite(approach_backoff_)) {
+    ROS_ERROR("pick_executive: ~approach_backoff must be a non-negative distance; using 0.2");
+    approach_backoff_ = 0.2;
+  }
   pnh_.param("transfer_speed", transfer_speed_, transfer_speed_);
   pnh_.param("clear_lift", clear_lift_, clear_lift_);
   pnh_.param("max_consecutive_failures", max_consecutive_failures_, max_consecutive_failures_);
@@ -493,6 +503,7 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
   startPhase(Phase::kMoveToPregrasp);
   reactive_tactile::GripperCommandResult g;
   s = commandGripper(max_gap_, max_contact_force_, &g);
+  if (s.ok()) s = approachPregrasp(pregrasp);
   reactive_tactile::MoveGripperResult m;
   if (s.ok()) s = move(pregrasp, true, "move to the pregrasp", &m);
   if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
@@ -568,7 +579,7 @@ PickExecutive::Status PickExecutive::carry(const geometry_msgs::PoseStamped& tar
   goal.target_pose.header.stamp = ros::Time::now();
   goal.speed = speed;
   goal.stop_on_contact = false;  // holding an object: it touches the fingers all the way
-  goal.max_contact_force = max_contact_force_;
+  goal.max_contact_force = carry_force_;
   move_client_->sendGoal(goal);
   Status s = waitDone(*move_client_, what, move_timeout_, PickupResult::MOTION_BLOCKED);
   if (!s.ok()) return s;
@@ -614,14 +625,30 @@ PickExecutive::Status PickExecutive::retreat() {
   return carry(toMsg(up, last_pose_.header.frame_id), transfer_speed_, "retreat up");
 }
 
-PickExecutive::Status PickExecutive::approachFromAbove(const geometry_msgs::PoseStamped& pregrasp) {
-  geometry_msgs::PoseStamped above = pregrasp;
-  above.pose.position.z = std::max(pregrasp.pose.position.z, carry_height_);
-  reactive_tactile::MoveGripperResult m;
-  Status s = move(above, true, "move above the pregrasp", &m);
-  if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
-    s = {PickupResult::MOTION_BLOCKED, "move above the pregrasp: " + moveOutcomeName(m.outcome) + ": " + m.message};
-  return s;
+PickExecutive::Status PickExecutive::approachPregrasp(const geometry_msgs::PoseStamped& pregrasp) {
+  auto guarded = [this](const geometry_msgs::PoseStamped& target, const std::string& what) -> Status {
+    reactive_tactile::MoveGripperResult m;
+    Status s = move(target, true, what, &m);
+    if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
+      s = {PickupResult::MOTION_BLOCKED, what + ": " + moveOutcomeName(m.outcome) + ": " + m.message};
+    return s;
+  };
+  // 1. Straight up to carry height where the hand is (after a grasp, a drop or a failure it may be among objects).
+  if (!last_pose_.header.frame_id.empty() && last_pose_.pose.position.z < carry_height_ - 1e-3) {
+    geometry_msgs::PoseStamped up = last_pose_;
+    up.pose.position.z = carry_height_;
+    Status s = guarded(up, "move up to carry height");
+    if (!s.ok()) return s;
+  }
+  // 2. Over the entry point at carry height, turning to the pregrasp's orientation up there; 3. down to it. The entry
+  // point is the pregrasp backed off along its Gx: straight above a top pregrasp, on the robot's side of a side one,
+  // so the last move sweeps only the space the camera is about to look into.
+  const Eigen::Isometry3d entry = backOff(fromMsg(pregrasp.pose), approach_backoff_);
+  Eigen::Isometry3d above = entry;
+  above.translation().z() = std::max(entry.translation().z(), carry_height_);
+  Status s = guarded(toMsg(above, pregrasp.header.frame_id), "move over the pregrasp's entry point");
+  if (!s.ok() || above.translation().z() - entry.translation().z() < 1e-3) return s;
+  return guarded(toMsg(entry, pregrasp.header.frame_id), "move down to the pregrasp's entry point");
 }
 
 void PickExecutive::executeClear(const ClearTableGoalConstPtr& goal) {
@@ -671,8 +698,7 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
     clear_feedback_.attempt = attempt;
     PickupResult r;
     // From the bin (or a failed grasp) the way to the pregrasp goes over the objects.
-    s = attempt == 1 ? Status() : approachFromAbove(pregrasp);
-    if (s.ok()) s = run(pickup, &r);
+    s = run(pickup, &r);  // its MOVE_TO_PREGRASP comes in from carry height
     r.success = s.ok();
     r.error_code = s.code;
     r.error_message = s.message;

@@ -71,8 +71,9 @@ class PickExecutive {
   Status dropIntoBin();
   /// After a failed pickup: opens the hand and rises straight up to carry height (out of the clutter).
   Status retreat();
-  /// Guarded move to @p pregrasp's x, y at carry height (the way back from the bin goes above the objects).
-  Status approachFromAbove(const geometry_msgs::PoseStamped& pregrasp);
+  /// The way to @p pregrasp (guarded moves): up to carry height, over its entry point (the pregrasp backed off by
+  /// ~approach_backoff along its Gx), down to it. The caller then moves in to the pregrasp.
+  Status approachPregrasp(const geometry_msgs::PoseStamped& pregrasp);
   /// The pregrasp a goal names (TOP, SIDE, GIVEN), or INVALID_GOAL.
   Status pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) const;
   Status run(const PickupGoal& goal, PickupResult* result);
@@ -97,7 +98,7 @@ class PickExecutive {
   Status graspReactive(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
   Status graspPlain(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
   Status verdict(const ros::Time& after);
-  /// Move without stopping on light contacts (force limit ~max_contact_force), at @p speed.
+  /// Move without stopping on light contacts (force limit ~carry_force), at @p speed.
   Status carry(const geometry_msgs::PoseStamped& target, double speed, const std::string& what);
 
   void onCloud(const sensor_msgs::PointCloud2ConstPtr& msg);
@@ -118,7 +119,8 @@ class PickExecutive {
   int pad_margin_ = 225, baseline_samples_ = 10;
   // clear_table (config/pick_executive.yaml).
   Eigen::Vector3d bin_position_{0.6, -0.65, 0.8};
-  double carry_height_ = 1.25, transfer_speed_ = 0.1, clear_lift_ = 0.1;
+  double carry_height_ = 1.25, transfer_speed_ = 0.1, clear_lift_ = 0.1, approach_backoff_ = 0.2;
+  double carry_force_ = 60.0;
   int max_consecutive_failures_ = 2, max_attempts_ = 20;
   std::vector<std::string> finger_joints_;
 
