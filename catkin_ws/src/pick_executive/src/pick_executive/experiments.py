@@ -380,19 +380,23 @@ def convex_hull(points):
     return lower[:-1] + upper[:-1]
 
 
+def edge_normals(poly):
+    """Unit normals of a convex polygon's edges (zero-length edges skipped): the separating-axis candidates."""
+    for i in range(len(poly)):
+        x0, y0 = poly[i]
+        x1, y1 = poly[(i + 1) % len(poly)]
+        nx, ny = y1 - y0, x0 - x1
+        norm = math.hypot(nx, ny)
+        if norm > 0:
+            yield nx / norm, ny / norm
+
+
 def polygon_gap(a, b):
     """Separating gap between two convex polygons: > 0 the largest gap along any edge normal (separated by at least
     that much along that axis), <= 0 they overlap (by at least -gap along every edge normal)."""
     best = -float("inf")
     for poly in (a, b):
-        for i in range(len(poly)):
-            x0, y0 = poly[i]
-            x1, y1 = poly[(i + 1) % len(poly)]
-            nx, ny = y1 - y0, x0 - x1
-            norm = math.hypot(nx, ny)
-            if norm == 0:
-                continue
-            nx, ny = nx / norm, ny / norm
+        for nx, ny in edge_normals(poly):
             pa = [px * nx + py * ny for px, py in a]
             pb = [px * nx + py * ny for px, py in b]
             best = max(best, max(min(pb) - max(pa), min(pa) - max(pb)))
@@ -413,14 +417,8 @@ def grasp_width(obj):
     parts = object_footprint(obj)
     poly = parts[0]  # the first part is the body (the mug's handle is not what is grasped)
     best = float("inf")
-    for i in range(len(poly)):
-        x0, y0 = poly[i]
-        x1, y1 = poly[(i + 1) % len(poly)]
-        nx, ny = y1 - y0, x0 - x1
-        norm = math.hypot(nx, ny)
-        if norm == 0:
-            continue
-        proj = [(px * nx + py * ny) / norm for px, py in poly]
+    for nx, ny in edge_normals(poly):
+        proj = [px * nx + py * ny for px, py in poly]
         best = min(best, max(proj) - min(proj))
     return best
 
