@@ -260,6 +260,15 @@ PickExecutive::Status PickExecutive::move(const geometry_msgs::PoseStamped& targ
   return {};
 }
 
+PickExecutive::Status PickExecutive::moveReached(const geometry_msgs::PoseStamped& target, bool guarded,
+                                                 const std::string& what) {
+  reactive_tactile::MoveGripperResult m;
+  Status s = move(target, guarded, what, &m);
+  if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
+    s = {PickupResult::MOTION_BLOCKED, what + ": " + moveOutcomeName(m.outcome) + ": " + m.message};
+  return s;
+}
+
 PickExecutive::Status PickExecutive::commandGripper(double gap, double effort,
                                                     reactive_tactile::GripperCommandResult* out) {
   reactive_tactile::GripperCommandGoal goal;
@@ -504,10 +513,7 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
   reactive_tactile::GripperCommandResult g;
   s = commandGripper(max_gap_, max_contact_force_, &g);
   if (s.ok()) s = approachPregrasp(pregrasp);
-  reactive_tactile::MoveGripperResult m;
-  if (s.ok()) s = move(pregrasp, true, "move to the pregrasp", &m);
-  if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
-    s = {PickupResult::MOTION_BLOCKED, "move to the pregrasp: " + moveOutcomeName(m.outcome) + ": " + m.message};
+  if (s.ok()) s = moveReached(pregrasp, true, "move to the pregrasp");
   endPhase(result);
   if (!s.ok()) return s;
 
@@ -527,10 +533,8 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
     if (!s.ok()) return s;
 
     startPhase(Phase::kMoveToNewPregrasp);
-    s = move(toMsg(backOff(fromMsg(chosen.pose.pose), backoff_), chosen.pose.header.frame_id), true,
-             "move to the new pregrasp", &m);
-    if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
-      s = {PickupResult::MOTION_BLOCKED, "move to the new pregrasp: " + moveOutcomeName(m.outcome) + ": " + m.message};
+    s = moveReached(toMsg(backOff(fromMsg(chosen.pose.pose), backoff_), chosen.pose.header.frame_id), true,
+                    "move to the new pregrasp");
     endPhase(result);
     if (!s.ok()) return s;
 
@@ -557,9 +561,7 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
   startPhase(Phase::kLift);
   geometry_msgs::PoseStamped up = hand;  // world or base_footprint: both z up
   up.pose.position.z += lift;
-  s = move(up, false, "lift", &m);
-  if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
-    s = {PickupResult::MOTION_BLOCKED, "lift: " + moveOutcomeName(m.outcome) + ": " + m.message};
+  s = moveReached(up, false, "lift");
   const ros::Time lifted = ros::Time::now();
   endPhase(result);
   if (!s.ok()) return s;
@@ -626,12 +628,8 @@ PickExecutive::Status PickExecutive::retreat() {
 }
 
 PickExecutive::Status PickExecutive::approachPregrasp(const geometry_msgs::PoseStamped& pregrasp) {
-  auto guarded = [this](const geometry_msgs::PoseStamped& target, const std::string& what) -> Status {
-    reactive_tactile::MoveGripperResult m;
-    Status s = move(target, true, what, &m);
-    if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
-      s = {PickupResult::MOTION_BLOCKED, what + ": " + moveOutcomeName(m.outcome) + ": " + m.message};
-    return s;
+  auto guarded = [this](const geometry_msgs::PoseStamped& target, const std::string& what) {
+    return moveReached(target, true, what);
   };
   // 1. Straight up to carry height where the hand is (after a grasp, a drop or a failure it may be among objects).
   if (!last_pose_.header.frame_id.empty() && last_pose_.pose.position.z < carry_height_ - 1e-3) {

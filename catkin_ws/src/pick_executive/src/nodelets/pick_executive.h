@@ -90,6 +90,8 @@ class PickExecutive {
 
   Status move(const geometry_msgs::PoseStamped& target, bool guarded, const std::string& what,
               reactive_tactile::MoveGripperResult* out);
+  /// move(), and MOTION_BLOCKED (naming @p what and the outcome) unless it ended REACHED.
+  Status moveReached(const geometry_msgs::PoseStamped& target, bool guarded, const std::string& what);
   Status commandGripper(double gap, double effort, reactive_tactile::GripperCommandResult* out);
   /// A cloud stamped after @p after (and pad baselines from samples after it).
   Status sense(const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
