@@ -11,6 +11,7 @@
          controller and to r_gripper_controller/gripper_action;
        - reactive_tactile/PressureState on pressure (on a PR2: /pressure/r_gripper_motor) and the finger joints on
          joint_states. -->
+  <arg name="rviz" default="false" doc="also start rviz with grasp_rviz's robot.rviz and the grasp tester"/>
   <arg name="manager" default="pick_manager"/>
   <arg name="camera" default="gripper_stereo" doc="namespace of the gripper stereo pair's topics"/>
   <arg name="source" default="driver" doc="driver (the robot's camera driver publishes), v4l2 or replay"/>
@@ -83,5 +84,11 @@
     <arg name="frame" value="$(arg world_frame)"/>
     <arg name="workspace_centre" value="$(arg workspace_centre)"/>
     <arg name="bin_position" value="$(arg bin_position)"/>
+  </include>
+  <include if="$(arg rviz)" file="$(find grasp_rviz)/launch/rviz.launch">
+    <arg name="config" value="robot"/>
+    <arg name="frame" value="$(arg world_frame)"/>
+    <arg name="cloud" value="$(arg camera)/points2"/>
+    <arg name="table_height" value="$(arg table_height)"/>
   </include>
 </launch>

@@ -2,6 +2,7 @@
   <!-- The whole stack in ONE nodelet manager (sim_manager): the Bullet simulator, the gripper stereo chain,
        grasp_adjust, the reactive grasp and the pick executive, so images, clouds and pressure pass as shared
        pointers without copies. Send a pick_executive/Pickup goal to /pickup. -->
+  <arg name="rviz" default="false" doc="also start rviz with grasp_rviz's sim.rviz and the grasp tester"/>
   <arg name="scene" default="$(find pr2_sim_bullet)/scenes/soup_can.yaml"/>
   <arg name="table_height" default="0.75" doc="m, the scene's table top (all of pr2_sim_bullet's scenes: 0.75)"/>
   <arg name="camera_rate" default="10.0" doc="Hz of simulated time"/>
@@ -46,6 +47,12 @@
   <include file="$(find pick_executive)/launch/pick_executive.launch">
     <arg name="manager" value="sim_manager"/>
     <arg name="start_manager" value="false"/>
+    <arg name="cloud" value="$(arg cloud)"/>
+    <arg name="table_height" value="$(arg table_height)"/>
+  </include>
+  <include if="$(arg rviz)" file="$(find grasp_rviz)/launch/rviz.launch">
+    <arg name="config" value="sim"/>
+    <arg name="frame" value="base_footprint"/>
     <arg name="cloud" value="$(arg cloud)"/>
     <arg name="table_height" value="$(arg table_height)"/>
   </include>

@@ -82,4 +82,12 @@ const FingertipLayout& FingertipLayout::get(Finger finger) {
   return finger == Finger::kLeft ? left : right;
 }
 
+Eigen::Vector3f Cell::boxSize(float thickness) const {
+  Eigen::Index thin = 0;
+  normal.cwiseAbs().maxCoeff(&thin);
+  Eigen::Vector3f out;
+  for (int a = 0, k = 0; a < 3; ++a) out[a] = a == thin ? thickness : size[k++];
+  return out;
+}
+
 }  // namespace reactive_tactile

@@ -78,3 +78,17 @@ TEST(FingertipLayout, CellAtFindsTheTouchedCell) {
     EXPECT_EQ(layout.cellAt({0.01f, 0, 0}, {0, 0, 0}), -1);
   }
 }
+
+TEST(FingertipLayout, BoxSizeIsThinAlongTheNormal) {
+  for (const Finger f : {Finger::kLeft, Finger::kRight}) {
+    for (const Cell& c : FingertipLayout::get(f).cells()) {
+      const Eigen::Vector3f box = c.boxSize(0.001f);
+      Eigen::Index thin = 0;
+      c.normal.cwiseAbs().maxCoeff(&thin);
+      EXPECT_FLOAT_EQ(box[thin], 0.001f) << "cell " << c.index;
+      // The other two axes carry the face size, in order.
+      EXPECT_FLOAT_EQ(box[thin == 0 ? 1 : 0], c.size[0]) << "cell " << c.index;
+      EXPECT_FLOAT_EQ(box[thin == 2 ? 1 : 2], c.size[1]) << "cell " << c.index;
+    }
+  }
+}

@@ -427,7 +427,7 @@ PickExecutive::Status PickExecutive::graspPlain(const grasp_adjust::GraspCandida
   return {};
 }
 
-PickExecutive::Status PickExecutive::verdict(const ros::Time& after) {
+PickExecutive::Status PickExecutive::verdict(const ros::Time& after, const std::string& when) {
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(state_timeout_);
   HoldEvidence ev;
   while (true) {
@@ -447,13 +447,13 @@ PickExecutive::Status PickExecutive::verdict(const ros::Time& after) {
     if (preemptRequested()) return {PickupResult::PREEMPTED, "preempted during the verdict"};
     if (ros::WallTime::now() > deadline) {
       return {gap_fresh ? PickupResult::TACTILE_FAILURE : PickupResult::MOTION_BLOCKED,
-              gap_fresh ? "no pressure sample after the lift" : "no joint_states of the fingers after the lift"};
+              std::string(gap_fresh ? "no pressure sample " : "no joint_states of the fingers ") + when};
     }
     ros::WallDuration(kPoll).sleep();
   }
   const HoldVerdict v = judgeHold(ev, hold_);
-  ROS_INFO("pick_executive: verdict: %s", v.reason.c_str());
-  if (!v.held) return {PickupResult::DROPPED_AFTER_LIFT, "after the lift: " + v.reason};
+  ROS_INFO("pick_executive: verdict %s: %s", when.c_str(), v.reason.c_str());
+  if (!v.held) return {PickupResult::DROPPED_AFTER_LIFT, when + ": " + v.reason};
   return {};
 }
 
@@ -567,7 +567,7 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
   if (!s.ok()) return s;
 
   startPhase(Phase::kVerdict);
-  s = verdict(lifted);
+  s = verdict(lifted, "after the lift");
   endPhase(result);
   return s;
 }
@@ -604,6 +604,9 @@ PickExecutive::Status PickExecutive::dropIntoBin() {
   Eigen::Isometry3d over = up;
   over.translation().head<2>() = bin_position_.head<2>() - tip_offset.head<2>();
   s = carry(toMsg(over, last_pose_.header.frame_id), transfer_speed_, "over the bin");
+  if (!s.ok()) return s;
+  // An object that slipped out on the way fell somewhere else (often back on the table): not a drop into the bin.
+  s = verdict(ros::Time::now(), "over the bin");
   if (!s.ok()) return s;
   Eigen::Isometry3d low = over;
   low.translation().z() = std::min(over.translation().z(), bin_position_.z() - tip_offset.z());
@@ -712,15 +715,24 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
         result->attempts.push_back(r);
         return stop(ClearTableResult::PREEMPTED, b.message);
       }
-      if (!b.ok()) {
+      if (b.code == PickupResult::DROPPED_AFTER_LIFT) {
+        // Lost on the way: a failed pickup (the next look may find the object again), not a broken bin move.
+        reactive_tactile::GripperCommandResult g;
+        commandGripper(max_gap_, max_contact_force_, &g);
+        s = b;
+        r.success = false;
+        r.error_code = b.code;
+        r.error_message = b.message;
+      } else if (!b.ok()) {
         reactive_tactile::GripperCommandResult g;
         commandGripper(max_gap_, max_contact_force_, &g);  // let go where the hand is; best effort
         result->attempts.push_back(r);
         return stop(ClearTableResult::BIN_FAILED, b.message);
+      } else {
+        dropped = true;
+        ++result->objects_dropped;
+        failures = 0;
       }
-      dropped = true;
-      ++result->objects_dropped;
-      failures = 0;
     }
     result->attempts.push_back(r);
     clear_feedback_.objects_dropped = result->objects_dropped;

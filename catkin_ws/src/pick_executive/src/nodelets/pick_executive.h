@@ -99,7 +99,8 @@ class PickExecutive {
                 grasp_adjust::GraspCandidate* best);
   Status graspReactive(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
   Status graspPlain(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
-  Status verdict(const ros::Time& after);
+  /// Is the object still held (gap and pads from samples after @p after)? DROPPED_AFTER_LIFT naming @p when if not.
+  Status verdict(const ros::Time& after, const std::string& when);
   /// Move without stopping on light contacts (force limit ~carry_force), at @p speed.
   Status carry(const geometry_msgs::PoseStamped& target, double speed, const std::string& what);
 

@@ -31,6 +31,9 @@ struct Cell {
   int row = -1;                                      ///< pad only: 0 (tip-most) .. 4 (palm-most)
   int column = -1;                                   ///< pad only: 0 (+z for the left finger) .. 2
   double counts_per_newton = 0;
+  /// Size of the cell drawn as a box in the fingertip frame: @p thickness along the normal's main axis, the face
+  /// size along the other two (for markers and rviz displays).
+  Eigen::Vector3f boxSize(float thickness) const;
 };
 
 /**

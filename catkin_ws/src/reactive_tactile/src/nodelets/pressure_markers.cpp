@@ -63,16 +63,10 @@ void PressureMarkers::callback(const PressureStateConstPtr& msg) {
       m.pose.position.y = cell.centre.y();
       m.pose.position.z = cell.centre.z();
       m.pose.orientation.w = 1.0;
-      // Thin along the largest normal component, the face size along the others.
-      const int thin = static_cast<int>(cell.normal.cwiseAbs().maxCoeff() == std::abs(cell.normal.x())   ? 0
-                                        : cell.normal.cwiseAbs().maxCoeff() == std::abs(cell.normal.y()) ? 1
-                                                                                                         : 2);
-      double scale[3];
-      int k = 0;
-      for (int a = 0; a < 3; ++a) scale[a] = a == thin ? 0.001 : cell.size[k++];
-      m.scale.x = scale[0];
-      m.scale.y = scale[1];
-      m.scale.z = scale[2];
+      const Eigen::Vector3f box = cell.boxSize(0.001f);
+      m.scale.x = box.x();
+      m.scale.y = box.y();
+      m.scale.z = box.z();
       const double level = std::clamp(
           layout.toNewtons(cell.index, (*readings[f])[cell.index] - base[f][cell.index]) / full_scale_newtons_, 0.0,
           1.0);
