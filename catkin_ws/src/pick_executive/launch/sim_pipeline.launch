@@ -2,6 +2,7 @@
   <!-- The whole stack in ONE nodelet manager (sim_manager): the Bullet simulator, the gripper stereo chain,
        grasp_adjust, the reactive grasp and the pick executive, so images, clouds and pressure pass as shared
        pointers without copies. Send a pick_executive/Pickup goal to /pickup. -->
+  <arg name="head_cloud" default="false" doc="also run the stereo chain on the head pair (head_stereo/points2)"/>
   <arg name="rviz" default="false" doc="also start rviz with grasp_rviz's sim.rviz and the grasp tester"/>
   <arg name="scene" default="$(find pr2_sim_bullet)/scenes/soup_can.yaml"/>
   <arg name="table_height" default="0.75" doc="m, the scene's table top (all of pr2_sim_bullet's scenes: 0.75)"/>
@@ -30,6 +31,16 @@
     <arg name="start_manager" value="false"/>
     <arg name="projector_mode" value="$(arg projector_mode)"/>
     <arg name="stream" value="$(arg stream)"/>
+  </include>
+  <!-- The head's stereo pair through the same chain (no projector; near_field.yaml's 16-111 px disparities are
+       0.63-4.3 m at the head's f = 772 px and 9 cm baseline, which holds the table): head_stereo/points2. -->
+  <include if="$(arg head_cloud)" file="$(find gripper_stereo_driver)/launch/gripper_stereo.launch">
+    <arg name="manager" value="sim_manager"/>
+    <arg name="start_manager" value="false"/>
+    <arg name="camera" value="head_stereo"/>
+    <arg name="stream" value="raw"/>
+    <arg name="projector_backend" value="none"/>
+    <arg name="crop_frame" value="base_footprint"/>
   </include>
   <include file="$(find grasp_adjust)/launch/grasp_adjust.launch">
     <arg name="manager" value="sim_manager"/>

@@ -27,7 +27,11 @@ void RosTouchSource::callback(const PressureStateConstPtr& msg) {
   samples_.push_back(std::move(s));
   if (samples_.size() > max_queue_) {
     samples_.pop_front();
-    ROS_WARN_THROTTLE(5.0, "reactive_grasp: pressure queue over %zu samples, dropping the oldest", max_queue_);
+    // Between grasps nobody reads the queue and the oldest samples go unnoticed; only a loss while a grasp is
+    // reading (a wait within the last second) means the controller falls behind the pads.
+    if (std::chrono::steady_clock::now() - last_wait_ < std::chrono::seconds(1))
+      ROS_WARN_THROTTLE(5.0, "reactive_grasp: pressure queue over %zu samples during a grasp, dropping the oldest",
+                        max_queue_);
   }
   ++received_;
   cv_.notify_all();
@@ -37,6 +41,7 @@ bool RosTouchSource::waitForSamples(double timeout, std::vector<PressureSample>*
   const ros::Time ros_start = ros::Time::now();
   const auto wall_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_wall_wait_);
   std::unique_lock<std::mutex> lock(mutex_);
+  last_wait_ = std::chrono::steady_clock::now();
   const uint64_t start = received_;
   bool got = false;
   while (ros::ok()) {

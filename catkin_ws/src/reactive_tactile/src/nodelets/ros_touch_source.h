@@ -10,6 +10,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -59,6 +60,7 @@ class RosTouchSource : public TouchSource {
   std::condition_variable cv_;
   std::deque<PressureSample> samples_;
   uint64_t received_ = 0;
+  std::chrono::steady_clock::time_point last_wait_{};  ///< last waitForSamples call (a grasp is reading)
 };
 
 }  // namespace reactive_tactile
