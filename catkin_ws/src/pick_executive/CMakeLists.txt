@@ -9,8 +9,9 @@ endif()
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS actionlib actionlib_msgs geometry_msgs grasp_adjust message_generation nodelet
-  pluginlib reactive_tactile roscpp sensor_msgs tf2_eigen)
+  pcl_conversions pluginlib reactive_tactile roscpp sensor_msgs tf2_eigen tf2_ros tf2_sensor_msgs)
 find_package(Eigen3 REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common filters search segmentation)
 catkin_python_setup()
 
 add_action_files(FILES ClearTable.action Pickup.action)
@@ -19,15 +20,16 @@ generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES pick_executive_core
-  CATKIN_DEPENDS actionlib actionlib_msgs geometry_msgs grasp_adjust message_runtime nodelet reactive_tactile roscpp
-    sensor_msgs tf2_eigen
-  DEPENDS EIGEN3)
+  CATKIN_DEPENDS actionlib actionlib_msgs geometry_msgs grasp_adjust message_runtime nodelet pcl_conversions
+    reactive_tactile roscpp sensor_msgs tf2_eigen tf2_ros tf2_sensor_msgs
+  DEPENDS EIGEN3 PCL)
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 
-# ROS-free core: pregrasps, back-off, hold verdict.
-add_library(pick_executive_core src/pick_core.cpp)
+# ROS-free core: pregrasps, back-off, hold verdict, tabletop clusters for the AUTO pregrasp.
+add_library(pick_executive_core src/pick_core.cpp src/tabletop.cpp)
+target_link_libraries(pick_executive_core ${PCL_LIBRARIES})
 
 # ROS layer.
 add_library(pick_executive_nodelets src/nodelets/pick_executive.cpp src/nodelets/pick_executive_nodelet.cpp)
@@ -52,7 +54,7 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch)
   # The runner's report maths, scene generation and figures (plain Python, no ROS master).
   catkin_add_nosetests(test/test_experiments.py)
-  catkin_add_gtest(${PROJECT_NAME}_test_core test/test_pick_core.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test_core test/test_pick_core.cpp test/test_tabletop.cpp)
   target_link_libraries(${PROJECT_NAME}_test_core pick_executive_core gtest_main)
   # The whole stack in the simulator: a TOP pickup of the soup can with global search and the reactive grasp.
   add_rostest_gtest(${PROJECT_NAME}_test_sim_pickup test/sim_pickup.test test/test_sim_pickup.cpp)

@@ -20,18 +20,21 @@
   <depend>geometry_msgs</depend>
   <depend>grasp_adjust</depend>
   <depend>nodelet</depend>
+  <depend>pcl_conversions</depend>
+  <depend>libpcl-all-dev</depend>
   <depend>pluginlib</depend>
   <depend>reactive_tactile</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2_eigen</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_sensor_msgs</depend>
   <depend>eigen</depend>
   <!-- launch/sim_pipeline.launch starts the stereo chain and the simulator -->
   <exec_depend>gripper_stereo_driver</exec_depend>
   <!-- the experiment runner (scripts/run_experiments) -->
   <exec_depend>rospy</exec_depend>
   <exec_depend>rospkg</exec_depend>
-  <exec_depend>tf2_ros</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

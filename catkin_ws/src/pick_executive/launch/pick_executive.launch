@@ -4,6 +4,7 @@
   <arg name="manager" default="pick_manager"/>
   <arg name="start_manager" default="true"/>
   <arg name="cloud" default="gripper_stereo/points2"/>
+  <arg name="head_cloud" default="head_stereo/points2" doc="the head's cloud, for AUTO pregrasps (read once per pickup)"/>
   <arg name="table_height" default="0.75"/>
   <arg name="config" default="$(find pick_executive)/config/pick_executive.yaml"/>
   <!-- the hand's interfaces, the stack's actions and the pose frame (defaults: the simulator's names) -->
@@ -23,6 +24,7 @@
     <rosparam param="workspace_centre" subst_value="true">$(arg workspace_centre)</rosparam>
     <rosparam param="bin_position" subst_value="true">$(arg bin_position)</rosparam>
     <remap from="cloud" to="$(arg cloud)"/>
+    <remap from="head_cloud" to="$(arg head_cloud)"/>
     <remap from="move_gripper" to="$(arg move_action)"/>
     <remap from="gripper_command" to="$(arg gripper_action)"/>
     <remap from="pressure" to="$(arg pressure)"/>

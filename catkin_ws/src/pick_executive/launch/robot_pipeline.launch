@@ -34,6 +34,7 @@
   <arg name="gripper_action" default="gripper_command"/>
   <arg name="pressure" default="/pressure/r_gripper_motor"/>
   <arg name="joint_states" default="/joint_states"/>
+  <arg name="head_cloud" default="/narrow_stereo/points2" doc="the head's cloud, for AUTO pregrasps (a PR2: narrow stereo)"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="8"/>
@@ -76,6 +77,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="false"/>
     <arg name="cloud" value="$(arg camera)/points2"/>
+    <arg name="head_cloud" value="$(arg head_cloud)"/>
     <arg name="table_height" value="$(arg table_height)"/>
     <arg name="move_action" value="$(arg move_action)"/>
     <arg name="gripper_action" value="$(arg gripper_action)"/>

@@ -2,7 +2,8 @@
   <!-- The whole stack in ONE nodelet manager (sim_manager): the Bullet simulator, the gripper stereo chain,
        grasp_adjust, the reactive grasp and the pick executive, so images, clouds and pressure pass as shared
        pointers without copies. Send a pick_executive/Pickup goal to /pickup. -->
-  <arg name="head_cloud" default="false" doc="also run the stereo chain on the head pair (head_stereo/points2)"/>
+  <arg name="head_cloud" default="true"
+       doc="run the stereo chain on the head pair too (head_stereo/points2; it computes only while subscribed: AUTO pregrasps, rviz)"/>
   <arg name="rviz" default="false" doc="also start rviz with grasp_rviz's sim.rviz and the grasp tester"/>
   <arg name="scene" default="$(find pr2_sim_bullet)/scenes/soup_can.yaml"/>
   <arg name="table_height" default="0.75" doc="m, the scene's table top (all of pr2_sim_bullet's scenes: 0.75)"/>

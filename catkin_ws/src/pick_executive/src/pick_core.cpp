@@ -10,18 +10,6 @@ namespace {
 constexpr size_t kFirstPadCell = 7;  // PressureState: cells 7-21 are the pad
 constexpr size_t kCells = 22;
 
-/// Rotation with columns Gx, Gy and Gx x Gy.
-Eigen::Isometry3d poseFrom(const Eigen::Vector3d& origin, const Eigen::Vector3d& gx, const Eigen::Vector3d& gy) {
-  Eigen::Matrix3d r;
-  r.col(0) = gx.normalized();
-  r.col(1) = gy.normalized();
-  r.col(2) = r.col(0).cross(r.col(1));
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = r;
-  pose.translation() = origin;
-  return pose;
-}
-
 /// Horizontal unit vector from the robot to the centre.
 Eigen::Vector3d towardsCentre(const Workspace& ws) {
   const Eigen::Vector2d d = (ws.centre - ws.robot).normalized();
@@ -61,6 +49,17 @@ std::string Workspace::validate() const {
   if (fingertip_offset <= 0 || top_clearance <= 0 || side_clearance <= 0 || side_standoff < 0)
     return "workspace: fingertip_offset, top_clearance and side_clearance must be > 0, side_standoff >= 0";
   return "";
+}
+
+Eigen::Isometry3d poseFrom(const Eigen::Vector3d& origin, const Eigen::Vector3d& gx, const Eigen::Vector3d& gy) {
+  Eigen::Matrix3d r;
+  r.col(0) = gx.normalized();
+  r.col(1) = gy.normalized();
+  r.col(2) = r.col(0).cross(r.col(1));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = r;
+  pose.translation() = origin;
+  return pose;
 }
 
 Eigen::Isometry3d topPregrasp(const Workspace& ws) {

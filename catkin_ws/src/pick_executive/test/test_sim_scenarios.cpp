@@ -1,6 +1,7 @@
 // The pick executive on the whole simulated stack, one scene after another (rostest: test/sim_scenarios.test):
 // a SIDE pickup of the upright tea box, a pregrasp that looks past the table's edge (ends at the first
-// search, no hang), and clear_table on a three-object scene (all three end in the bin). The simulator's ground truth
+// search, no hang), clear_table on a three-object scene (all three end in the bin), and clear_table with AUTO
+// pregrasps from the head cloud on objects beyond the fixed pregrasp's reach. The simulator's ground truth
 // (get_object_poses) judges the outcome; the executive never sees it.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
@@ -155,6 +156,33 @@ TEST_F(SimScenarios, ClearTableDropsAllThreeObjectsIntoTheBin) {
   EXPECT_EQ(r->stop_code, pick_executive::ClearTableResult::CLEARED) << r->stop_message;
   EXPECT_EQ(r->objects_dropped, 3);
   EXPECT_EQ(feedback_attempts, static_cast<int>(r->attempts.size())) << "one attempt_done feedback per attempt";
+}
+
+TEST_F(SimScenarios, ClearTableWithAutoPregraspsReachesObjectsBeyondTheFixedView) {
+  // Two objects 20-25 cm from the workspace centre (beyond the fixed pregrasp's global search), one only 3.5 cm high:
+  // AUTO aims a pregrasp at each object the head cloud shows, so both end in the bin.
+  load("spread_top_2.yaml");
+  pick_executive::ClearTableGoal goal;
+  goal.pregrasp = pick_executive::PickupGoal::AUTO;
+  goal.use_global = true;
+  goal.use_reactive = true;
+  goal.max_consecutive_failures = 4;
+  clear_.sendGoal(goal);
+  const ros::WallTime t0 = ros::WallTime::now();
+  const ros::WallTime end = t0 + ros::WallDuration(600);
+  while (ros::ok() && ros::WallTime::now() < end && !clear_.getState().isDone()) ros::WallDuration(0.05).sleep();
+  ASSERT_TRUE(clear_.getState().isDone()) << "clear_table did not finish within 600 s";
+  const auto r = clear_.getResult();
+  ASSERT_TRUE(r);
+  std::printf("clear_table AUTO: %d (%s), %d dropped in %zu attempts, %.1f s simulated, %.1f s wall\n", r->stop_code,
+              r->stop_message.c_str(), r->objects_dropped, r->attempts.size(), r->total_time,
+              (ros::WallTime::now() - t0).toSec());
+  for (const auto& a : r->attempts) printPhases(a);
+  const GetObjectPoses::Response after = groundTruth();
+  for (size_t i = 0; i < after.names.size(); ++i)
+    EXPECT_EQ(after.location.at(i), GetObjectPoses::Response::IN_BIN) << after.names[i] << " not in the bin";
+  EXPECT_EQ(r->stop_code, pick_executive::ClearTableResult::CLEARED) << r->stop_message;
+  EXPECT_NE(r->stop_message.find("0 objects on the table"), std::string::npos) << r->stop_message;
 }
 
 }  // namespace

@@ -45,6 +45,9 @@ struct Workspace {
   std::string validate() const;
 };
 
+/// Pose of G at @p origin with axes Gx, Gy (normalised; @p gy must be orthogonal to @p gx) and Gz = Gx x Gy.
+Eigen::Isometry3d poseFrom(const Eigen::Vector3d& origin, const Eigen::Vector3d& gx, const Eigen::Vector3d& gy);
+
 /// The paper's top pregrasp: Gx straight down over the workspace centre, fingertips top_clearance above the table,
 /// Gy horizontal and across the robot-to-centre direction (the fingers close across it, like a side grasp would).
 Eigen::Isometry3d topPregrasp(const Workspace& ws);

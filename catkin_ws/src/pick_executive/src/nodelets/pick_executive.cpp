@@ -1,5 +1,8 @@
 #include "pick_executive.h"
 
+#include <pcl_conversions/pcl_conversions.h>
+#include <tf2_sensor_msgs/tf2_sensor_msgs.h>
+
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <algorithm>
@@ -120,6 +123,28 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     max_consecutive_failures_ = 2;
     max_attempts_ = 20;
   }
+  // AUTO pregrasp (issue 8): clusters of the head cloud above the table, in the region around the workspace centre.
+  std::vector<double> half{tabletop_.half_size.x(), tabletop_.half_size.y()};
+  pnh_.param("auto_region_half_size", half, half);
+  if (half.size() == 2) tabletop_.half_size = Eigen::Vector2d(half[0], half[1]);
+  pnh_.param("auto_min_height", tabletop_.min_height, tabletop_.min_height);
+  pnh_.param("auto_max_height", tabletop_.max_height, tabletop_.max_height);
+  pnh_.param("auto_voxel", tabletop_.voxel, tabletop_.voxel);
+  pnh_.param("auto_cluster_tolerance", tabletop_.tolerance, tabletop_.tolerance);
+  pnh_.param("auto_min_points", tabletop_.min_points, tabletop_.min_points);
+  pnh_.param("auto_grasp_depth", auto_depth_, auto_depth_);
+  pnh_.param("auto_give_up", auto_give_up_, auto_give_up_);
+  const std::string tt_error = tabletop_.validate();
+  if (!tt_error.empty() || half.size() != 2 || !(auto_depth_ >= 0) || auto_give_up_ < 1) {
+    ROS_ERROR("pick_executive: %s; AUTO parameters back to their defaults",
+              tt_error.empty() ? "~auto_region_half_size needs 2 values, ~auto_grasp_depth >= 0, ~auto_give_up >= 1"
+                               : tt_error.c_str());
+    tabletop_ = TabletopParams();
+    auto_depth_ = 0.03;
+    auto_give_up_ = 2;
+  }
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh_);
   finger_joints_ = {"r_gripper_l_finger_joint", "r_gripper_r_finger_joint"};
   pnh_.param("finger_joints", finger_joints_, finger_joints_);
   const std::string ws_error = workspace_.validate();
@@ -141,11 +166,6 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
 PickExecutive::~PickExecutive() {
   if (server_) server_->shutdown();
   if (clear_server_) clear_server_->shutdown();
-}
-
-void PickExecutive::onCloud(const sensor_msgs::PointCloud2ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  latest_cloud_ = msg;
 }
 
 void PickExecutive::onJointStates(const sensor_msgs::JointStateConstPtr& msg) {
@@ -281,36 +301,37 @@ PickExecutive::Status PickExecutive::commandGripper(double gap, double effort,
   return {};
 }
 
-PickExecutive::Status PickExecutive::sense(const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    latest_cloud_.reset();
-  }
+PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const ros::Time& after,
+                                               sensor_msgs::PointCloud2ConstPtr* cloud) {
+  auto latest = std::make_shared<sensor_msgs::PointCloud2ConstPtr>();
+  auto guard = std::make_shared<std::mutex>();
   // Subscribed only while needed: with nothing listening the stereo chain renders and computes nothing.
-  cloud_sub_ = nh_.subscribe("cloud", 1, &PickExecutive::onCloud, this);
+  ros::Subscriber sub =
+      nh_.subscribe<sensor_msgs::PointCloud2>(topic, 1, [latest, guard](const sensor_msgs::PointCloud2ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(*guard);
+        *latest = msg;
+      });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(cloud_timeout_);
-  Status s;
   while (true) {
     {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (latest_cloud_ && latest_cloud_->header.stamp > after) {
-        *cloud = latest_cloud_;
-        break;
+      std::lock_guard<std::mutex> lock(*guard);
+      if (*latest && (*latest)->header.stamp > after) {
+        *cloud = *latest;
+        return {};
       }
     }
-    if (preemptRequested()) {
-      s = {PickupResult::PREEMPTED, "preempted while waiting for a cloud"};
-      break;
-    }
+    if (preemptRequested()) return {PickupResult::PREEMPTED, "preempted while waiting for a cloud"};
     if (ros::WallTime::now() > deadline) {
-      s = {PickupResult::NOTHING_SEEN, "no cloud on '" + cloud_sub_.getTopic() + "' stamped after the move within " +
-                                           std::to_string(cloud_timeout_) + " s (wall)"};
-      break;
+      return {PickupResult::NOTHING_SEEN, "no cloud on '" + sub.getTopic() + "' stamped after the move within " +
+                                              std::to_string(cloud_timeout_) + " s (wall)"};
     }
-    ROS_WARN_THROTTLE(5.0, "pick_executive: waiting for a cloud on %s", cloud_sub_.getTopic().c_str());
+    ROS_WARN_THROTTLE(5.0, "pick_executive: waiting for a cloud on %s", sub.getTopic().c_str());
     ros::WallDuration(kPoll).sleep();
   }
-  cloud_sub_.shutdown();
+}
+
+PickExecutive::Status PickExecutive::sense(const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud) {
+  Status s = waitCloud("cloud", after, cloud);
   if (!s.ok() || !hold_.require_pads) return s;
 
   // Pad baselines of the free hand, for the verdict after the lift.
@@ -476,7 +497,7 @@ void PickExecutive::execute(const PickupGoalConstPtr& goal) {
   }
 }
 
-PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) const {
+PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) {
   if (goal.pregrasp == PickupGoal::TOP || goal.pregrasp == PickupGoal::SIDE) {
     const std::string e = workspace_.validate();
     if (!e.empty()) return {PickupResult::INVALID_GOAL, e};
@@ -492,8 +513,46 @@ PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry
     *pregrasp = goal.given_pregrasp;
     return {};
   }
+  if (goal.pregrasp == PickupGoal::AUTO) return autoPregrasp(pregrasp);
   return {PickupResult::INVALID_GOAL,
-          "unknown pregrasp " + std::to_string(goal.pregrasp) + " (TOP 0, SIDE 1, GIVEN 2)"};
+          "unknown pregrasp " + std::to_string(goal.pregrasp) + " (TOP 0, SIDE 1, GIVEN 2, AUTO 3)"};
+}
+
+PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pregrasp) {
+  const std::string e = workspace_.validate();
+  if (!e.empty()) return {PickupResult::INVALID_GOAL, e};
+  have_auto_target_ = false;
+  sensor_msgs::PointCloud2ConstPtr msg;
+  Status s = waitCloud("head_cloud", ros::Time::now(), &msg);
+  if (!s.ok()) return s;
+  sensor_msgs::PointCloud2 world;
+  try {
+    const auto t = tf_buffer_->lookupTransform(frame_, msg->header.frame_id, msg->header.stamp, ros::Duration(1.0));
+    tf2::doTransform(*msg, world, t);  // a copy: the message is shared
+  } catch (const tf2::TransformException& ex) {
+    return {PickupResult::NOTHING_SEEN, std::string("head cloud: no transform to ") + frame_ + ": " + ex.what()};
+  }
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  pcl::fromROSMsg(world, cloud);
+  const std::vector<TabletopCluster> clusters = segmentTabletop(cloud, workspace_, tabletop_);
+  for (const TabletopCluster& c : clusters) {
+    const auto failed =
+        std::find_if(auto_failures_.begin(), auto_failures_.end(), [&](const std::pair<Eigen::Vector3d, int>& f) {
+          return (f.first.head<2>() - c.centroid.head<2>()).norm() < 0.04 && f.second >= auto_give_up_;
+        });
+    if (failed != auto_failures_.end()) continue;
+    *pregrasp = toMsg(pregraspAbove(c, workspace_, backoff_, auto_depth_), frame_);
+    pregrasp->header.stamp = ros::Time::now();
+    auto_target_ = c.centroid;
+    have_auto_target_ = true;
+    ROS_INFO(
+        "pick_executive: AUTO: %zu objects on the table; aiming at (%.3f, %.3f, top %.3f), %zu points, %.3f m wide",
+        clusters.size(), c.centroid.x(), c.centroid.y(), c.max.z(), c.points, c.width);
+    return {};
+  }
+  return {PickupResult::NOTHING_SEEN, "head cloud: " + std::to_string(cloud.size()) + " points, " +
+                                          std::to_string(clusters.size()) + " objects on the table" +
+                                          (clusters.empty() ? "" : ", all given up after failed pickups")};
 }
 
 PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* result) {
@@ -685,14 +744,22 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
     result->stop_code = code;
     result->stop_message = message;
   };
-  if (goal.pregrasp != PickupGoal::TOP && goal.pregrasp != PickupGoal::SIDE)
+  const bool automatic = goal.pregrasp == PickupGoal::AUTO;
+  if (goal.pregrasp != PickupGoal::TOP && goal.pregrasp != PickupGoal::SIDE && !automatic)
     return stop(ClearTableResult::INVALID_GOAL,
-                "pregrasp must be TOP (0) or SIDE (1), not " + std::to_string(goal.pregrasp));
+                "pregrasp must be TOP (0), SIDE (1) or AUTO (3), not " + std::to_string(goal.pregrasp));
   if (goal.max_consecutive_failures < 0 || goal.max_attempts < 0)
     return stop(ClearTableResult::INVALID_GOAL, "max_consecutive_failures and max_attempts must not be negative");
-  geometry_msgs::PoseStamped pregrasp;
-  Status s = pregraspOf(pickup, &pregrasp);
-  if (!s.ok()) return stop(ClearTableResult::INVALID_GOAL, s.message);
+  Status s;
+  if (automatic) {
+    const std::string e = workspace_.validate();  // the pregrasps come from the head cloud, attempt by attempt
+    if (!e.empty()) return stop(ClearTableResult::INVALID_GOAL, e);
+  } else {
+    geometry_msgs::PoseStamped pregrasp;
+    s = pregraspOf(pickup, &pregrasp);
+    if (!s.ok()) return stop(ClearTableResult::INVALID_GOAL, s.message);
+  }
+  auto_failures_.clear();
 
   int failures = 0;
   for (int attempt = 1; attempt <= max_attempts; ++attempt) {
@@ -746,8 +813,24 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
     // move to a new pregrasp something had been seen, so a failure there is a failed pickup.
     const bool from_pregrasp =
         std::find(r.phase_names.begin(), r.phase_names.end(), "MOVE_TO_NEW_PREGRASP") == r.phase_names.end();
-    if (from_pregrasp && (s.code == PickupResult::NOTHING_SEEN || s.code == PickupResult::NO_VIABLE_GRASP))
+    if (automatic) {
+      // The head still saw an object there: count the failure against it, so that it is given up after
+      // ~auto_give_up tries; "cleared" is only the head seeing nothing (left) on the table.
+      if (r.phase_names.empty() && s.code == PickupResult::NOTHING_SEEN)
+        return stop(ClearTableResult::CLEARED, "nothing left on the table: " + s.message);
+      if (have_auto_target_) {
+        auto f = std::find_if(auto_failures_.begin(), auto_failures_.end(),
+                              [this](const std::pair<Eigen::Vector3d, int>& e) {
+                                return (e.first.head<2>() - auto_target_.head<2>()).norm() < 0.04;
+                              });
+        if (f == auto_failures_.end())
+          auto_failures_.emplace_back(auto_target_, 1);
+        else
+          ++f->second;
+      }
+    } else if (from_pregrasp && (s.code == PickupResult::NOTHING_SEEN || s.code == PickupResult::NO_VIABLE_GRASP)) {
       return stop(ClearTableResult::CLEARED, "nothing graspable seen: " + s.message);
+    }
     if (++failures >= max_failures)
       return stop(ClearTableResult::TOO_MANY_FAILURES,
                   std::to_string(failures) + " pickups in a row failed, the last: " + s.message);

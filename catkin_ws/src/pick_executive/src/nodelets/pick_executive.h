@@ -8,6 +8,7 @@
 #include "pick_executive/ClearTableAction.h"
 #include "pick_executive/PickupAction.h"
 #include "pick_executive/pick_core.h"
+#include "pick_executive/tabletop.h"
 
 #include <actionlib/client/simple_action_client.h>
 #include <actionlib/server/simple_action_server.h>
@@ -19,6 +20,8 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <atomic>
 #include <deque>
@@ -75,7 +78,11 @@ class PickExecutive {
   /// ~approach_backoff along its Gx), down to it. The caller then moves in to the pregrasp.
   Status approachPregrasp(const geometry_msgs::PoseStamped& pregrasp);
   /// The pregrasp a goal names (TOP, SIDE, GIVEN), or INVALID_GOAL.
-  Status pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) const;
+  Status pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp);
+  /// AUTO: the head cloud's tabletop clusters (nearest the workspace centre first) minus the given-up ones.
+  Status autoPregrasp(geometry_msgs::PoseStamped* pregrasp);
+  /// Waits (wall time, cloud_timeout) for a cloud on @p topic stamped after @p after; subscribed only meanwhile.
+  Status waitCloud(const std::string& topic, const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
   Status run(const PickupGoal& goal, PickupResult* result);
   void startPhase(Phase phase);
   void endPhase(PickupResult* result);
@@ -104,7 +111,6 @@ class PickExecutive {
   /// Move without stopping on light contacts (force limit ~carry_force), at @p speed.
   Status carry(const geometry_msgs::PoseStamped& target, double speed, const std::string& what);
 
-  void onCloud(const sensor_msgs::PointCloud2ConstPtr& msg);
   void onJointStates(const sensor_msgs::JointStateConstPtr& msg);
   void onPressure(const reactive_tactile::PressureStateConstPtr& msg);
   bool preemptRequested() const;
@@ -113,6 +119,15 @@ class PickExecutive {
   ros::NodeHandle nh_, pnh_;
   // Parameters (config/pick_executive.yaml).
   Workspace workspace_;
+  TabletopParams tabletop_;
+  double auto_depth_ = 0.03;  ///< AUTO: grasp fingertips this far below the object's top (pregraspAbove)
+  int auto_give_up_ = 2;      ///< AUTO in clear_table: an object failed this often is skipped
+  /// AUTO targets of this clear_table run and how often a pickup at each failed.
+  std::vector<std::pair<Eigen::Vector3d, int>> auto_failures_;
+  bool have_auto_target_ = false;
+  Eigen::Vector3d auto_target_ = Eigen::Vector3d::Zero();
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::string frame_;
   HoldParams hold_;
   double backoff_ = 0.1, max_lift_ = 0.3, move_speed_ = 0.1, max_contact_force_ = 20.0, max_gap_ = 0.09;
@@ -132,9 +147,8 @@ class PickExecutive {
   std::unique_ptr<AdjustClient> adjust_client_;
   std::unique_ptr<ReactiveClient> reactive_client_;
 
-  ros::Subscriber cloud_sub_, joint_sub_, pressure_sub_;
+  ros::Subscriber joint_sub_, pressure_sub_;
   mutable std::mutex mutex_;  // guards the latest messages below
-  sensor_msgs::PointCloud2ConstPtr latest_cloud_;
   double latest_gap_ = 0.0;
   ros::Time latest_gap_stamp_;
   std::deque<reactive_tactile::PressureStateConstPtr> pressure_;  // recent samples, oldest first

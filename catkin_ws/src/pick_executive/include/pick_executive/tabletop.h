@@ -1,0 +1,59 @@
+/**
+ * @file tabletop.h
+ * @brief Objects on the table from a (head) cloud, and top pregrasps aimed at them instead of the paper's fixed one
+ * (ROS-free, PCL).
+ */
+#pragma once
+
+#include "pick_executive/pick_core.h"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+namespace pick_executive {
+
+/// One object (cluster of points) standing on the table, in the gravity-aligned frame.
+struct TabletopCluster {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();  ///< axis-aligned bounds
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+  Eigen::Vector2d minor_axis{0.0, 1.0};  ///< horizontal direction of least spread (unit): the fingers close along it
+  double width = 0.0;                    ///< m, extent along minor_axis
+  size_t points = 0;                     ///< after the voxel filter
+};
+
+/// Segmentation parameters (ours; the paper used fixed pregrasps).
+struct TabletopParams {
+  double min_height = 0.01;               ///< m above the table: lower points are the table (stereo noise is ~2 mm)
+  double max_height = 0.40;               ///< m above the table: higher points are not objects (the hand, the robot)
+  Eigen::Vector2d half_size{0.35, 0.35};  ///< half extent of the region searched around Workspace::centre
+  double voxel = 0.005;                   ///< m, voxel grid before clustering
+  double tolerance = 0.015;               ///< m, Euclidean cluster tolerance (objects closer than this merge)
+  int min_points = 20;                    ///< after the voxel filter: fewer is noise
+  /// Empty if usable, else what is wrong.
+  std::string validate() const;
+};
+
+/**
+ * @brief Clusters of the points of @p cloud (gravity-aligned frame) between min_height and max_height above the
+ * table, inside the region around the workspace centre, sorted by horizontal distance to the centre (nearest
+ * first). Non-finite points are skipped.
+ */
+std::vector<TabletopCluster> segmentTabletop(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Workspace& ws,
+                                             const TabletopParams& params);
+
+/**
+ * @brief A top pregrasp aimed at @p cluster: Gx straight down over its centroid, Gy along its minor axis (the fingers
+ * close across its narrow side; of the two signs, the one nearer the fixed top pregrasp's Gy), and the fingertips
+ * @p backoff above the grasp, whose fingertips reach @p depth below the cluster's top but stay @p min_above_table
+ * above the table. So low objects get a grasp at their own height, not the fixed pregrasp's 8 cm.
+ */
+Eigen::Isometry3d pregraspAbove(const TabletopCluster& cluster, const Workspace& ws, double backoff,
+                                double depth = 0.03, double min_above_table = 0.015);
+
+}  // namespace pick_executive

@@ -1,0 +1,98 @@
+#include "pick_executive/tabletop.h"
+
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pick_executive {
+
+std::string TabletopParams::validate() const {
+  if (!std::isfinite(min_height) || !std::isfinite(max_height) || !(max_height > min_height))
+    return "tabletop: max_height must be above min_height";
+  if (!half_size.allFinite() || !(half_size.minCoeff() > 0)) return "tabletop: half_size must be positive";
+  if (!(voxel > 0) || !(tolerance > voxel * 0.5) || !std::isfinite(tolerance))
+    return "tabletop: voxel > 0 and tolerance > voxel / 2 required";
+  if (min_points < 1) return "tabletop: min_points must be >= 1";
+  return {};
+}
+
+std::vector<TabletopCluster> segmentTabletop(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Workspace& ws,
+                                             const TabletopParams& params) {
+  auto region = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  region->reserve(cloud.size() / 4);
+  for (const auto& p : cloud) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const double h = p.z - ws.table_height;
+    if (h < params.min_height || h > params.max_height) continue;
+    if (std::abs(p.x - ws.centre.x()) > params.half_size.x() || std::abs(p.y - ws.centre.y()) > params.half_size.y())
+      continue;
+    region->push_back(p);
+  }
+  std::vector<TabletopCluster> out;
+  if (region->empty()) return out;
+  auto filtered = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  grid.setInputCloud(region);
+  grid.setLeafSize(params.voxel, params.voxel, params.voxel);
+  grid.filter(*filtered);
+  auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  tree->setInputCloud(filtered);
+  std::vector<pcl::PointIndices> clusters;
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+  ec.setClusterTolerance(params.tolerance);
+  ec.setMinClusterSize(params.min_points);
+  ec.setMaxClusterSize(static_cast<int>(filtered->size()));
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(filtered);
+  ec.extract(clusters);
+  for (const auto& idx : clusters) {
+    TabletopCluster c;
+    c.points = idx.indices.size();
+    c.min = Eigen::Vector3d::Constant(1e9);
+    c.max = Eigen::Vector3d::Constant(-1e9);
+    for (int i : idx.indices) {
+      const Eigen::Vector3d p = filtered->points[i].getVector3fMap().cast<double>();
+      c.centroid += p;
+      c.min = c.min.cwiseMin(p);
+      c.max = c.max.cwiseMax(p);
+    }
+    c.centroid /= static_cast<double>(c.points);
+    // Horizontal spread: the eigenvector of the smaller eigenvalue is the narrow direction.
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (int i : idx.indices) {
+      const Eigen::Vector2d d = filtered->points[i].getVector3fMap().head<2>().cast<double>() - c.centroid.head<2>();
+      cov += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+    c.minor_axis = eig.eigenvectors().col(0).normalized();
+    double lo = 1e9, hi = -1e9;
+    for (int i : idx.indices) {
+      const double s = c.minor_axis.dot(filtered->points[i].getVector3fMap().head<2>().cast<double>());
+      lo = std::min(lo, s), hi = std::max(hi, s);
+    }
+    c.width = hi - lo;
+    out.push_back(c);
+  }
+  std::sort(out.begin(), out.end(), [&ws](const TabletopCluster& a, const TabletopCluster& b) {
+    return (a.centroid.head<2>() - ws.centre).norm() < (b.centroid.head<2>() - ws.centre).norm();
+  });
+  return out;
+}
+
+Eigen::Isometry3d pregraspAbove(const TabletopCluster& cluster, const Workspace& ws, double backoff, double depth,
+                                double min_above_table) {
+  const Eigen::Vector3d gx(0, 0, -1);
+  Eigen::Vector3d gy(cluster.minor_axis.x(), cluster.minor_axis.y(), 0.0);
+  const Eigen::Vector3d reference = topPregrasp(ws).linear().col(1);
+  if (gy.dot(reference) < 0) gy = -gy;  // the gripper is symmetric: turn the wrist the short way
+  const double tips_z = std::max(cluster.max.z() - depth, ws.table_height + min_above_table);
+  const Eigen::Vector3d grasp_tips(cluster.centroid.x(), cluster.centroid.y(), tips_z);
+  return backOff(poseFrom(grasp_tips - ws.fingertip_offset * gx, gx, gy), backoff);
+}
+
+}  // namespace pick_executive

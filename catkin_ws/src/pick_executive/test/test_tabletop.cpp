@@ -1,0 +1,98 @@
+#include "pick_executive/tabletop.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace pick_executive;
+
+namespace {
+
+/// Table points (2 mm noise-free grid) plus a box of the given size centred at (x, y), standing on the table.
+void addBox(pcl::PointCloud<pcl::PointXYZ>& cloud, double x, double y, double sx, double sy, double sz, double yaw,
+            double table = 0.75) {
+  const double step = 0.004;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  auto put = [&](double u, double v, double z) {
+    cloud.push_back(pcl::PointXYZ(x + c * u - s * v, y + s * u + c * v, z));
+  };
+  for (double u = -sx / 2; u <= sx / 2; u += step)
+    for (double v = -sy / 2; v <= sy / 2; v += step) put(u, v, table + sz);  // top
+  for (double z = table; z <= table + sz; z += step) {
+    for (double u = -sx / 2; u <= sx / 2; u += step) put(u, -sy / 2, z), put(u, sy / 2, z);
+    for (double v = -sy / 2; v <= sy / 2; v += step) put(-sx / 2, v, z), put(sx / 2, v, z);
+  }
+}
+
+pcl::PointCloud<pcl::PointXYZ> table(double table_z = 0.75) {
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (double x = 0.3; x <= 0.9; x += 0.005)
+    for (double y = -0.3; y <= 0.3; y += 0.005) cloud.push_back(pcl::PointXYZ(x, y, table_z));
+  return cloud;
+}
+
+}  // namespace
+
+TEST(Tabletop, TwoBoxesTwoClustersNearestFirst) {
+  Workspace ws;
+  pcl::PointCloud<pcl::PointXYZ> cloud = table();
+  addBox(cloud, 0.75, 0.2, 0.06, 0.04, 0.10, 0.0);  // far from the centre
+  addBox(cloud, 0.62, -0.05, 0.08, 0.03, 0.05, 0.0);
+  cloud.push_back(pcl::PointXYZ(std::numeric_limits<float>::quiet_NaN(), 0, 0));
+  const auto clusters = segmentTabletop(cloud, ws, TabletopParams());
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_NEAR(clusters[0].centroid.x(), 0.62, 0.01);
+  EXPECT_NEAR(clusters[0].centroid.y(), -0.05, 0.01);
+  EXPECT_NEAR(clusters[0].max.z(), 0.80, 0.005);
+  EXPECT_NEAR(clusters[1].centroid.x(), 0.75, 0.01);
+  EXPECT_NEAR(clusters[1].max.z(), 0.85, 0.005);
+  // The 8 x 3 cm box is narrow along y.
+  EXPECT_GT(std::abs(clusters[0].minor_axis.y()), 0.99);
+  EXPECT_NEAR(clusters[0].width, 0.03, 0.006);
+}
+
+TEST(Tabletop, EmptyTableAndOutOfRegionGiveNothing) {
+  Workspace ws;
+  EXPECT_TRUE(segmentTabletop(table(), ws, TabletopParams()).empty());
+  pcl::PointCloud<pcl::PointXYZ> cloud = table();
+  addBox(cloud, 0.6, 0.6, 0.05, 0.05, 0.1, 0.0);  // beyond the 35 cm half size
+  EXPECT_TRUE(segmentTabletop(cloud, ws, TabletopParams()).empty());
+  EXPECT_TRUE(segmentTabletop(pcl::PointCloud<pcl::PointXYZ>(), ws, TabletopParams()).empty());
+}
+
+TEST(Tabletop, PregraspAboveLowObjectReachesItsHeight) {
+  Workspace ws;
+  pcl::PointCloud<pcl::PointXYZ> cloud = table();
+  addBox(cloud, 0.55, 0.1, 0.10, 0.04, 0.03, M_PI / 4);  // a 3 cm high box turned 45 deg
+  const auto clusters = segmentTabletop(cloud, ws, TabletopParams());
+  ASSERT_EQ(clusters.size(), 1u);
+  const double backoff = 0.10;
+  const Eigen::Isometry3d pre = pregraspAbove(clusters[0], ws, backoff, 0.03, 0.015);
+  // Gx straight down, Gy along the box's narrow side (45 deg), orthonormal.
+  EXPECT_NEAR(pre.linear().col(0).z(), -1.0, 1e-9);
+  EXPECT_NEAR(std::abs(pre.linear().col(1).dot(Eigen::Vector3d(-std::sqrt(0.5), std::sqrt(0.5), 0))), 1.0, 0.02);
+  EXPECT_NEAR(pre.linear().determinant(), 1.0, 1e-9);
+  // The grasp it stands for: fingertips 1.5 cm above the table (the 3 cm box's top minus 3 cm, clamped).
+  const Eigen::Isometry3d grasp = backOff(pre, -backoff);
+  const Eigen::Vector3d tips = grasp * Eigen::Vector3d(ws.fingertip_offset, 0, 0);
+  EXPECT_NEAR(tips.z(), 0.765, 1e-6);
+  EXPECT_NEAR(tips.x(), 0.55, 0.01);
+  EXPECT_NEAR(tips.y(), 0.10, 0.01);
+  // The fixed pregrasp's grasp would leave its fingertips 8 cm above the table, 5 cm above this box.
+  const Eigen::Vector3d fixed_tips = backOff(topPregrasp(ws), -backoff) * Eigen::Vector3d(ws.fingertip_offset, 0, 0);
+  EXPECT_NEAR(fixed_tips.z(), 0.83, 1e-6);
+}
+
+TEST(Tabletop, ParamsValidate) {
+  EXPECT_TRUE(TabletopParams().validate().empty());
+  TabletopParams p;
+  p.max_height = 0.0;
+  EXPECT_FALSE(p.validate().empty());
+  p = TabletopParams();
+  p.tolerance = std::nan("");
+  EXPECT_FALSE(p.validate().empty());
+  p = TabletopParams();
+  p.min_points = 0;
+  EXPECT_FALSE(p.validate().empty());
+}
