@@ -641,14 +641,21 @@ PickExecutive::Status PickExecutive::carry(const geometry_msgs::PoseStamped& tar
   goal.speed = speed;
   goal.stop_on_contact = false;  // holding an object: it touches the fingers all the way
   goal.max_contact_force = carry_force_;
-  move_client_->sendGoal(goal);
-  Status s = waitDone(*move_client_, what, move_timeout_, PickupResult::MOTION_BLOCKED);
-  if (!s.ok()) return s;
-  const auto r = move_client_->getResult();
-  if (!r->final_pose.header.frame_id.empty()) last_pose_ = r->final_pose;
-  if (r->outcome != reactive_tactile::MoveGripperResult::REACHED)
-    return {PickupResult::MOTION_BLOCKED, what + ": " + moveOutcomeName(r->outcome) + ": " + r->message};
-  return {};
+  // A held object swinging on a long transfer can make the compliant arm lag past its blocked threshold for a
+  // moment, with nothing in the way: one more try from where the hand stopped (measured on the paper clutter scenes:
+  // most BIN_FAILED stops were "over the bin: BLOCKED by" the held object itself).
+  for (int attempt = 0;; ++attempt) {
+    move_client_->sendGoal(goal);
+    Status s = waitDone(*move_client_, what, move_timeout_, PickupResult::MOTION_BLOCKED);
+    if (!s.ok()) return s;
+    const auto r = move_client_->getResult();
+    if (!r->final_pose.header.frame_id.empty()) last_pose_ = r->final_pose;
+    if (r->outcome == reactive_tactile::MoveGripperResult::REACHED) return {};
+    if (r->outcome != reactive_tactile::MoveGripperResult::BLOCKED || attempt >= 1)
+      return {PickupResult::MOTION_BLOCKED, what + ": " + moveOutcomeName(r->outcome) + ": " + r->message};
+    ROS_WARN("pick_executive: %s: %s; trying once more", what.c_str(), r->message.c_str());
+    goal.target_pose.header.stamp = ros::Time::now();
+  }
 }
 
 PickExecutive::Status PickExecutive::dropIntoBin() {
@@ -671,7 +678,10 @@ PickExecutive::Status PickExecutive::dropIntoBin() {
   low.translation().z() = std::min(over.translation().z(), bin_position_.z() - tip_offset.z());
   if (low.translation().z() < over.translation().z() - 1e-3) {
     s = carry(toMsg(low, last_pose_.header.frame_id), transfer_speed_, "down into the bin");
-    if (!s.ok()) return s;
+    // Blocked on the way down means something below the object: the bin's floor or the objects already in it. The
+    // hand is over the bin either way, so it lets go there.
+    if (s.code == PickupResult::PREEMPTED) return s;
+    if (!s.ok()) ROS_WARN("pick_executive: %s; releasing here, over the bin", s.message.c_str());
   }
   reactive_tactile::GripperCommandResult g;
   s = commandGripper(max_gap_, max_contact_force_, &g);
