@@ -128,6 +128,29 @@ TEST_F(SimScenarios, PregraspLookingPastTheTableEndsAtTheFirstSearch) {
   EXPECT_EQ(groundTruth().location.at(0), GetObjectPoses::Response::ON_TABLE) << "the can was not touched";
 }
 
+/// Sends @p goal to clear_table and waits up to 600 s (wall); prints the outcome. Null on timeout (a failure).
+pick_executive::ClearTableResultConstPtr clearAndWait(ClearClient& clear, const pick_executive::ClearTableGoal& goal,
+                                                      int* feedback_attempts) {
+  clear.sendGoal(goal, ClearClient::SimpleDoneCallback(), ClearClient::SimpleActiveCallback(),
+                 [feedback_attempts](const pick_executive::ClearTableFeedbackConstPtr& fb) {
+                   *feedback_attempts += fb->attempt_done ? 1 : 0;
+                 });
+  const ros::WallTime t0 = ros::WallTime::now();
+  const ros::WallTime end = t0 + ros::WallDuration(600);
+  while (ros::ok() && ros::WallTime::now() < end && !clear.getState().isDone()) ros::WallDuration(0.05).sleep();
+  if (!clear.getState().isDone()) {
+    ADD_FAILURE() << "clear_table did not finish within 600 s";
+    return nullptr;
+  }
+  const auto r = clear.getResult();
+  if (!r) return nullptr;
+  std::printf("clear_table (pregrasp %u): %d (%s), %d dropped in %zu attempts, %.1f s simulated, %.1f s wall\n",
+              goal.pregrasp, r->stop_code, r->stop_message.c_str(), r->objects_dropped, r->attempts.size(),
+              r->total_time, (ros::WallTime::now() - t0).toSec());
+  for (const auto& a : r->attempts) printPhases(a);
+  return r;
+}
+
 TEST_F(SimScenarios, ClearTableDropsAllThreeObjectsIntoTheBin) {
   load("clutter_top_3.yaml");
   const GetObjectPoses::Response before = groundTruth();
@@ -137,19 +160,8 @@ TEST_F(SimScenarios, ClearTableDropsAllThreeObjectsIntoTheBin) {
   goal.use_global = true;
   goal.use_reactive = true;
   int feedback_attempts = 0;
-  clear_.sendGoal(
-      goal, ClearClient::SimpleDoneCallback(), ClearClient::SimpleActiveCallback(),
-      [&](const pick_executive::ClearTableFeedbackConstPtr& fb) { feedback_attempts += fb->attempt_done ? 1 : 0; });
-  const ros::WallTime t0 = ros::WallTime::now();
-  const ros::WallTime end = t0 + ros::WallDuration(600);
-  while (ros::ok() && ros::WallTime::now() < end && !clear_.getState().isDone()) ros::WallDuration(0.05).sleep();
-  ASSERT_TRUE(clear_.getState().isDone()) << "clear_table did not finish within 600 s";
-  const auto r = clear_.getResult();
+  const auto r = clearAndWait(clear_, goal, &feedback_attempts);
   ASSERT_TRUE(r);
-  std::printf("clear_table: %d (%s), %d dropped in %zu attempts, %.1f s simulated, %.1f s wall\n", r->stop_code,
-              r->stop_message.c_str(), r->objects_dropped, r->attempts.size(), r->total_time,
-              (ros::WallTime::now() - t0).toSec());
-  for (const auto& a : r->attempts) printPhases(a);
   const GetObjectPoses::Response after = groundTruth();
   for (size_t i = 0; i < after.names.size(); ++i)
     EXPECT_EQ(after.location.at(i), GetObjectPoses::Response::IN_BIN) << after.names[i] << " not in the bin";
@@ -167,17 +179,9 @@ TEST_F(SimScenarios, ClearTableWithAutoPregraspsReachesObjectsBeyondTheFixedView
   goal.use_global = true;
   goal.use_reactive = true;
   goal.max_consecutive_failures = 4;
-  clear_.sendGoal(goal);
-  const ros::WallTime t0 = ros::WallTime::now();
-  const ros::WallTime end = t0 + ros::WallDuration(600);
-  while (ros::ok() && ros::WallTime::now() < end && !clear_.getState().isDone()) ros::WallDuration(0.05).sleep();
-  ASSERT_TRUE(clear_.getState().isDone()) << "clear_table did not finish within 600 s";
-  const auto r = clear_.getResult();
+  int feedback_attempts = 0;
+  const auto r = clearAndWait(clear_, goal, &feedback_attempts);
   ASSERT_TRUE(r);
-  std::printf("clear_table AUTO: %d (%s), %d dropped in %zu attempts, %.1f s simulated, %.1f s wall\n", r->stop_code,
-              r->stop_message.c_str(), r->objects_dropped, r->attempts.size(), r->total_time,
-              (ros::WallTime::now() - t0).toSec());
-  for (const auto& a : r->attempts) printPhases(a);
   const GetObjectPoses::Response after = groundTruth();
   for (size_t i = 0; i < after.names.size(); ++i)
     EXPECT_EQ(after.location.at(i), GetObjectPoses::Response::IN_BIN) << after.names[i] << " not in the bin";
