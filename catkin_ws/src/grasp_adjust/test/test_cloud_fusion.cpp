@@ -1,8 +1,9 @@
 #include "grasp_adjust/cloud_fusion.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -45,7 +46,52 @@ int occupiedIn(const CloudFusion& f, const Eigen::Vector3f& min, const Eigen::Ve
   return n;
 }
 
+/// Number of voxels whose log-odds differ between two trees of the same resolution (both expanded to voxels), or
+/// that only one of them knows.
+int differingVoxels(octomap::OcTree a, octomap::OcTree b) {
+  a.expand();
+  b.expand();
+  int differ = 0;
+  for (auto it = a.begin_leafs(), end = a.end_leafs(); it != end; ++it) {
+    const octomap::OcTreeNode* n = b.search(it.getKey());
+    differ += !n || std::abs(n->getLogOdds() - it->getLogOdds()) > 1e-5f;
+  }
+  if (a.getNumLeafNodes() != b.getNumLeafNodes()) differ += 1;
+  return differ;
+}
+
 }  // namespace
+
+TEST(CloudFusion, InsertionGivesOctomapsMapExactly) {
+  for (const bool merge : {true, false}) {
+    FusionParams p;
+    p.merge_duplicates = merge;
+    CloudFusion fusion(p);
+    octomap::OcTree reference(p.resolution);
+    reference.setProbHit(p.probability_hit);
+    reference.setProbMiss(p.probability_miss);
+    const Eigen::Vector3f lo(0.15f, 0.15f, 0.0f), hi(0.22f, 0.25f, 0.1f);
+    // Three views, the last with a short range (points beyond it clear their ray only), the second of a moved box:
+    // updates of known voxels, both ray kinds and the occupied-wins rule are all exercised.
+    const struct {
+      Eigen::Vector3f cam;
+      Eigen::Vector3f shift;
+      double range;
+    } views[] = {{{0.2f, -0.1f, 0.3f}, {0, 0, 0}, 2.0},
+                 {{-0.1f, 0.2f, 0.35f}, {0.05f, 0.02f, 0}, 2.0},
+                 {{0.5f, 0.5f, 0.3f}, {0.05f, 0.02f, 0}, 0.45}};
+    for (const auto& v : views) {
+      const auto points = view(v.cam, true, lo + v.shift, hi + v.shift);
+      fusion.insert(points, v.cam, v.range);
+      octomap::Pointcloud scan;
+      for (const auto& q : points) scan.push_back(q.x(), q.y(), q.z());
+      reference.insertPointCloud(scan, octomap::point3d(v.cam.x(), v.cam.y(), v.cam.z()), v.range, false, merge);
+    }
+    ASSERT_GT(reference.getNumLeafNodes(), 1000u);
+    EXPECT_EQ(differingVoxels(fusion.tree(), reference), 0) << "merge " << merge;
+    EXPECT_EQ(differingVoxels(reference, fusion.tree()), 0) << "merge " << merge;
+  }
+}
 
 TEST(CloudFusion, ClearingAlongRaysRemovesAMovedBox) {
   FusionParams p;

@@ -8,6 +8,8 @@
 #include <octomap/OcTree.h>
 #include <Eigen/Core>
 
+#include <cstdint>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,13 +34,19 @@ struct FusionParams {
 struct InsertStats {
   size_t points_in = 0;       ///< finite points offered
   size_t points_used = 0;     ///< inside the workspace and within range
-  size_t occupied_after = 0;  ///< occupied leaves in the workspace after the insertion
+  size_t voxels_updated = 0;  ///< voxels whose occupancy this insertion updated (free and occupied)
 };
 
 /**
  * @brief The occupancy map. Clouds are given in the map frame with the sensor origin they were seen from; points
  * beyond @p max_range clear the ray up to max_range but mark nothing (a far return says little at the gripper
  * camera's 30 mm baseline).
+ *
+ * insert() gives exactly the map of OctoMap's `insertPointCloud` (discretised when merge_duplicates is set): the same
+ * rays (OctoMap's voxel walk), occupied endpoints winning over free cells, one update per voxel. It is our own
+ * because it is measurably faster (bench/bench_fusion.cpp: several times OctoMap's on 640 x 480 clouds): the voxels
+ * the rays touch are deduplicated in a dense byte grid over the rays' bounding box instead of OctoMap's hash sets,
+ * and the tree's inner nodes are updated once per insertion instead of once per voxel.
  */
 class CloudFusion {
  public:
@@ -65,6 +73,9 @@ class CloudFusion {
   bool inWorkspace(const octomap::point3d& p) const;
   FusionParams params_;
   std::unique_ptr<octomap::OcTree> tree_;
+  // Scratch of insert(), kept between calls so that insertions do not allocate: the dense mark grid, all zero
+  // between insertions.
+  std::vector<std::uint8_t> grid_;
 };
 
 }  // namespace grasp_adjust
