@@ -65,7 +65,7 @@ if(CATKIN_ENABLE_TESTING)
   # Several scenes on one stack: SIDE pickup, NOTHING_SEEN from an empty view, clear_table into the bin.
   add_rostest_gtest(${PROJECT_NAME}_test_sim_scenarios test/sim_scenarios.test test/test_sim_scenarios.cpp)
   target_include_directories(${PROJECT_NAME}_test_sim_scenarios SYSTEM PRIVATE ${pr2_sim_bullet_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_test_sim_scenarios ${catkin_LIBRARIES})
+  target_link_libraries(${PROJECT_NAME}_test_sim_scenarios pick_executive_core ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_sim_scenarios ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS}
     ${pr2_sim_bullet_EXPORTED_TARGETS})
 endif()

@@ -47,6 +47,21 @@ bin_position: [0.6, -0.65, 0.8]  # where the held object (the point between the 
 transfer_speed: 0.1              # m/s of the carrying moves (unguarded)
 carry_force: 60.0                # N, force limit of the carrying moves: a 0.37 kg can swinging in the hand pulls it
                                  # beyond the grasp's 20 N and the move would end BLOCKED; only a collision stops it
+loaded_position_tolerance: 0.03  # m: a move with an object in the hand (lift, carry) that ends BLOCKED this close to
+loaded_angle_tolerance: 0.1      # rad and this, of its target arrived: the object's weight sags the compliant arm
+                                 # past the simulator's 2 mm / 0.02 rad reach tolerance (a 1 kg object: 7 mm)
 clear_lift: 0.1                  # lift_height of each pickup when the clear_table goal gives 0
 max_consecutive_failures: 2      # failed pickups in a row that end clear_table (goal's 0)
 max_attempts: 20                 # pickups at most (goal's 0)
+
+# --- Multi-view (Pickup/ClearTable goal views > 1; issue 8) ---
+multi_view_arc: 0.6              # rad swept by the gripper views about the target (+-17 deg): top pregrasps swing
+                                 # towards and away from the robot, side ones left and right (pick_core viewArc)
+multi_view_head: true            # the head cloud goes into the map first (its view of the table and fronts)
+multi_view_resolution: 0.005     # m, voxels of the map (the fusion's 5 mm default)
+multi_view_gripper_range: 0.6    # m, gripper camera returns beyond this only clear their ray (30 mm baseline)
+multi_view_head_range: 1.5       # m, head camera's (9 cm baseline; the table is 0.9-1.3 m away)
+multi_view_half_size: 0.3        # m, the map spans the target +- this in x and y ...
+multi_view_height: 0.45          # m, ... and from 2 cm under the table to this above it
+hand_frame: r_gripper_palm_link  # frame G: the hand's own points (hand_model's boxes) are removed from every view
+hand_padding: 0.01               # m around the hand model's boxes (grasp_adjust's self_padding)

@@ -6,6 +6,8 @@
   <arg name="cloud" default="gripper_stereo/points2"/>
   <arg name="head_cloud" default="head_stereo/points2" doc="the head's cloud, for AUTO pregrasps (read once per pickup)"/>
   <arg name="table_height" default="0.75"/>
+  <arg name="hand_model" default="$(find grasp_adjust)/config/gripper_model.yaml"
+       doc="grasp_adjust's box model: the hand's own points are removed from multi-view clouds with it"/>
   <arg name="config" default="$(find pick_executive)/config/pick_executive.yaml"/>
   <!-- the hand's interfaces, the stack's actions and the pose frame (defaults: the simulator's names) -->
   <arg name="move_action" default="move_gripper"/>
@@ -21,6 +23,7 @@
     <rosparam command="load" file="$(arg config)"/>
     <param name="table_height" value="$(arg table_height)"/>
     <param name="frame" value="$(arg frame)"/>
+    <param name="hand_model" value="$(arg hand_model)"/>
     <rosparam param="workspace_centre" subst_value="true">$(arg workspace_centre)</rosparam>
     <rosparam param="bin_position" subst_value="true">$(arg bin_position)</rosparam>
     <remap from="cloud" to="$(arg cloud)"/>

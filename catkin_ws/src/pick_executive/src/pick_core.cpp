@@ -86,6 +86,35 @@ Eigen::Isometry3d backOff(const Eigen::Isometry3d& grasp, double distance) {
 
 bool isTopGrasp(const Eigen::Isometry3d& grasp) { return -grasp.linear().col(0).z() > std::cos(M_PI / 4); }
 
+bool closeTo(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double position, double angle) {
+  return (a.translation() - b.translation()).norm() <= position &&
+         Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle() <= angle;
+}
+
+std::vector<Eigen::Isometry3d> viewArc(const Eigen::Isometry3d& pregrasp, const Eigen::Vector3d& target,
+                                       const Eigen::Vector2d& robot, int count, double arc) {
+  if (count < 2 || !(std::abs(arc) > 0)) return {pregrasp};
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  if (isTopGrasp(pregrasp)) {
+    Eigen::Vector3d towards(target.x() - robot.x(), target.y() - robot.y(), 0);
+    if (towards.norm() < 1e-6) towards = Eigen::Vector3d::UnitX();
+    axis = Eigen::Vector3d::UnitZ().cross(towards).normalized();
+  }
+  std::vector<double> angles;
+  for (int k = 0; k < count; ++k) angles.push_back(-arc / 2 + arc * k / (count - 1));
+  // The angle nearest 0 last (ties: the later one), the others in order.
+  const auto last =
+      std::min_element(angles.rbegin(), angles.rend(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  std::rotate(last.base() - 1, last.base(), angles.end());
+  std::vector<Eigen::Isometry3d> views;
+  for (double a : angles) {
+    const Eigen::Isometry3d swing =
+        Eigen::Translation3d(target) * Eigen::AngleAxisd(a, axis) * Eigen::Translation3d(-target);
+    views.push_back(swing * pregrasp);
+  }
+  return views;
+}
+
 std::string validatePose(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation, double tolerance) {
   if (!position.allFinite()) return "position is not finite";
   if (!orientation.coeffs().allFinite()) return "orientation is not finite";

@@ -68,6 +68,43 @@ TEST(Pregrasp, WorkspaceValidation) {
   EXPECT_NE(ws.validate(), "");
 }
 
+TEST(Views, ArcAboutTheTargetEndsAtThePregrasp) {
+  const Workspace ws;
+  const Eigen::Isometry3d top = topPregrasp(ws);
+  const Eigen::Vector3d target = backOff(top, -0.2).translation();
+  const auto views = viewArc(top, target, ws.robot, 3, 0.6);
+  ASSERT_EQ(views.size(), 3u);
+  EXPECT_TRUE(views.back().isApprox(top, 1e-9)) << "the pregrasp's own view comes last";
+  for (const auto& v : views) {
+    EXPECT_NEAR((v.translation() - target).norm(), 0.2, 1e-9) << "every view as far from the target";
+    EXPECT_NEAR((v.linear().col(0)).dot((target - v.translation()).normalized()), 1.0, 1e-9) << "Gx at the target";
+  }
+  // Top pregrasp over (0.6, 0) seen from the robot at the origin: the views swing towards and away from the robot
+  // (x), not sideways, by +-0.3 rad.
+  EXPECT_NEAR(views[0].translation().y(), top.translation().y(), 1e-9);
+  EXPECT_NEAR(std::abs(views[0].translation().x() - views[1].translation().x()), 2 * 0.2 * std::sin(0.3), 1e-9);
+  EXPECT_NEAR(std::acos(views[0].linear().col(0).dot(top.linear().col(0))), 0.3, 1e-9);
+  // Side pregrasp: the views swing about the vertical, at the pregrasp's height.
+  const Eigen::Isometry3d side = sidePregrasp(ws);
+  const auto side_views = viewArc(side, backOff(side, -0.2).translation(), ws.robot, 2, 0.4);
+  ASSERT_EQ(side_views.size(), 2u);
+  for (const auto& v : side_views) EXPECT_NEAR(v.translation().z(), side.translation().z(), 1e-9);
+  EXPECT_GT(std::abs(side_views[0].translation().y() - side_views[1].translation().y()), 0.05);
+  EXPECT_EQ(viewArc(top, target, ws.robot, 1, 0.6).size(), 1u);
+  EXPECT_TRUE(viewArc(top, target, ws.robot, 4, 0.0).front().isApprox(top));
+}
+
+TEST(Pose, CloseToWithinBothTolerances) {
+  const Eigen::Isometry3d a = topPregrasp(Workspace());
+  Eigen::Isometry3d b = a;
+  b.translation().z() -= 0.02;
+  EXPECT_TRUE(closeTo(a, b, 0.03, 0.1));
+  EXPECT_FALSE(closeTo(a, b, 0.01, 0.1));
+  b.rotate(Eigen::AngleAxisd(0.15, Eigen::Vector3d::UnitY()));
+  EXPECT_FALSE(closeTo(a, b, 0.03, 0.1));
+  EXPECT_TRUE(closeTo(a, b, 0.03, 0.2));
+}
+
 TEST(Pose, Validation) {
   EXPECT_EQ(validatePose(Eigen::Vector3d(1, 2, 3), Eigen::Quaterniond::Identity()), "");
   EXPECT_NE(validatePose(Eigen::Vector3d(1, std::nan(""), 3), Eigen::Quaterniond::Identity()), "");

@@ -1,16 +1,27 @@
 // The pick executive on the whole simulated stack, one scene after another (rostest: test/sim_scenarios.test):
 // a SIDE pickup of the upright tea box, a pregrasp that looks past the table's edge (ends at the first
 // search, no hang), clear_table on a three-object scene (all three end in the bin), and clear_table with AUTO
-// pregrasps from the head cloud on objects beyond the fixed pregrasp's reach. The simulator's ground truth
-// (get_object_poses) judges the outcome; the executive never sees it.
+// pregrasps from the head cloud on objects beyond the fixed pregrasp's reach, and the paper's figure 2 (a grasp
+// planned on the head's view collides with a part the head cannot see; planned on the multi-view map it does not). The
+// simulator's ground truth (get_object_poses) judges the outcome; the executive never sees it.
 #include <actionlib/client/simple_action_client.h>
+#include <grasp_adjust/AdjustGraspAction.h>
+#include <grasp_adjust/gripper_model.h>
 #include <gtest/gtest.h>
+#include <pcl_conversions/pcl_conversions.h>
 #include <pick_executive/ClearTableAction.h>
 #include <pick_executive/PickupAction.h>
+#include <pick_executive/pick_core.h>
+#include <pick_executive/tabletop.h>
 #include <pr2_sim_bullet/GetObjectPoses.h>
 #include <pr2_sim_bullet/LoadScene.h>
 #include <ros/package.h>
 #include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <tf2_sensor_msgs/tf2_sensor_msgs.h>
 
 #include <cmath>
 #include <cstdio>
@@ -197,4 +208,119 @@ int main(int argc, char** argv) {
   ros::AsyncSpinner spinner(2);
   spinner.start();
   return RUN_ALL_TESTS();
+}
+
+namespace {
+
+/// Points filling the detergent bottle of figure2_detergent.yaml (objects/detergent_bottle.urdf: its two boxes, in
+/// the link frame) every 3 mm, posed at @p world_from_object: the ground truth a grasp's boxes must not enter.
+std::vector<Eigen::Vector3f> bottleVolume(const Eigen::Isometry3f& world_from_object) {
+  const struct {
+    Eigen::Vector3f centre, size;
+  } boxes[] = {{{0, 0, 0.06f}, {0.05f, 0.08f, 0.12f}}, {{0.045f, 0, 0.045f}, {0.04f, 0.07f, 0.09f}}};
+  std::vector<Eigen::Vector3f> points;
+  for (const auto& b : boxes) {
+    const Eigen::Vector3f lo = b.centre - b.size / 2;
+    for (float x = 0; x <= b.size.x() + 1e-6f; x += 0.003f)
+      for (float y = 0; y <= b.size.y() + 1e-6f; y += 0.003f)
+        for (float z = 0; z <= b.size.z() + 1e-6f; z += 0.003f)
+          points.push_back(world_from_object * (lo + Eigen::Vector3f(x, y, z)));
+  }
+  return points;
+}
+
+/// Points of @p volume inside the palm or a finger of grasp_adjust's hand model posed at @p grasp (world frame).
+size_t collisions(const std::vector<Eigen::Vector3f>& volume, const geometry_msgs::Pose& grasp) {
+  static const grasp_adjust::GripperModel model =
+      grasp_adjust::GripperModel::fromYamlFile(ros::package::getPath("grasp_adjust") + "/config/gripper_model.yaml");
+  Eigen::Isometry3d pose;
+  tf2::fromMsg(grasp, pose);
+  size_t n = 0;
+  for (const auto id :
+       {grasp_adjust::BoxId::kPalm, grasp_adjust::BoxId::kLeftFinger, grasp_adjust::BoxId::kRightFinger})
+    n += model.pointsInBox(volume, pose.cast<float>(), id).size();
+  return n;
+}
+
+std::string describe(const geometry_msgs::Pose& p) {
+  Eigen::Isometry3d pose;
+  tf2::fromMsg(p, pose);
+  const Eigen::Vector3d gy = pose.linear().col(1);
+  char text[160];
+  std::snprintf(text, sizeof text, "at (%.3f, %.3f, %.3f), fingers closing along (%.2f, %.2f, %.2f)", p.position.x,
+                p.position.y, p.position.z, gy.x(), gy.y(), gy.z());
+  return text;
+}
+
+}  // namespace
+
+TEST_F(SimScenarios, MultiViewMapAvoidsTheCollisionOfTheHeadOnlyPlan) {
+  load("figure2_detergent.yaml");
+  const ros::Time loaded = ros::Time::now();
+  const auto truth = groundTruth();
+  ASSERT_EQ(truth.names.size(), 1u);
+  Eigen::Isometry3d world_from_bottle;
+  tf2::fromMsg(truth.poses[0], world_from_bottle);
+  const std::vector<Eigen::Vector3f> volume = bottleVolume(world_from_bottle.cast<float>());
+
+  // Head-only planning: the AUTO pregrasp from the head cloud (as the executive aims it) and grasp_adjust's global
+  // search on the head cloud alone.
+  tf2_ros::Buffer tf_buffer;
+  tf2_ros::TransformListener tf_listener(tf_buffer);
+  sensor_msgs::PointCloud2ConstPtr head;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60);
+  while (ros::WallTime::now() < deadline && (!head || head->header.stamp <= loaded))
+    head = ros::topic::waitForMessage<sensor_msgs::PointCloud2>("head_stereo/points2", ros::Duration(5));
+  ASSERT_TRUE(head && head->header.stamp > loaded) << "no head cloud after the scene was loaded";
+  sensor_msgs::PointCloud2 head_base;
+  tf2::doTransform(
+      *head, head_base,
+      tf_buffer.lookupTransform("base_footprint", head->header.frame_id, head->header.stamp, ros::Duration(5)));
+  pcl::PointCloud<pcl::PointXYZ> head_points;
+  pcl::fromROSMsg(head_base, head_points);
+  const pick_executive::Workspace ws;
+  const auto clusters = pick_executive::segmentTabletop(head_points, ws, pick_executive::TabletopParams());
+  ASSERT_EQ(clusters.size(), 1u) << "the head sees one object";
+  std::printf("  head sees the bottle %.3f m deep (x) and %.3f m wide (y); truly 0.09 x 0.08 at the bottom\n",
+              clusters[0].max.x() - clusters[0].min.x(), clusters[0].max.y() - clusters[0].min.y());
+  EXPECT_LT(clusters[0].max.x(), world_from_bottle.translation().x() + 0.035) << "the head sees the protrusion";
+  const Eigen::Isometry3d intended =
+      pick_executive::backOff(pick_executive::pregraspAbove(clusters[0], ws, 0.1, 0.03), -0.1);
+
+  actionlib::SimpleActionClient<grasp_adjust::AdjustGraspAction> adjust("adjust_grasp", true);
+  ASSERT_TRUE(adjust.waitForServer(ros::Duration(30)));
+  grasp_adjust::AdjustGraspGoal search;
+  search.intended_pose.header.frame_id = "base_footprint";
+  search.intended_pose.pose = tf2::toMsg(intended);
+  search.mode = grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH;
+  search.cloud = *head;
+  search.has_table = true;
+  search.table_height = ws.table_height;
+  search.max_results = 1;
+  ASSERT_TRUE(sendAndWait(adjust, search, 60));
+  const auto planned = adjust.getResult();
+  ASSERT_EQ(planned->error_code, 0) << planned->error_message;
+  ASSERT_FALSE(planned->grasps.empty());
+  const geometry_msgs::Pose head_grasp = planned->grasps[0].pose.pose;
+  const size_t head_hits = collisions(volume, head_grasp);
+  std::printf("  head-only plan: %s, %u points in the hand by its own view, %zu of the true bottle's %zu\n",
+              describe(head_grasp).c_str(), planned->grasps[0].features.collision_points, head_hits, volume.size());
+  EXPECT_GT(head_hits, 20u) << "the head-only plan was expected to put a finger into the hidden protrusion";
+
+  // The executive with three gripper views and the head cloud fused: both searches plan on the map.
+  pick_executive::PickupGoal goal;
+  goal.pregrasp = pick_executive::PickupGoal::AUTO;
+  goal.use_global = true;
+  goal.use_reactive = true;
+  goal.views = 3;
+  goal.lift_height = 0.1;
+  ASSERT_TRUE(sendAndWait(pickup_, goal, 500)) << "pickup did not finish";
+  const auto r = pickup_.getResult();
+  printPhases(*r);
+  ASSERT_FALSE(r->chosen_grasp.header.frame_id.empty()) << r->error_message;
+  const size_t fused_hits = collisions(volume, r->chosen_grasp.pose);
+  std::printf("  multi-view plan: %s, %zu points of the true bottle in the hand\n",
+              describe(r->chosen_grasp.pose).c_str(), fused_hits);
+  EXPECT_EQ(fused_hits, 0u) << "planned on the fused map, the grasp still enters the bottle";
+  EXPECT_TRUE(r->success) << r->error_message;
 }

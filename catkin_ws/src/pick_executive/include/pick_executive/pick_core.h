@@ -64,6 +64,24 @@ Eigen::Isometry3d backOff(const Eigen::Isometry3d& grasp, double distance);
 /// retry distance), false otherwise (side grasp).
 bool isTopGrasp(const Eigen::Isometry3d& grasp);
 
+/**
+ * @brief Gripper views for multi-view sensing (issue 8): @p count poses of G looking at @p target, the pregrasp
+ * swung about an axis through @p target by angles spread evenly over [-arc/2, arc/2] (rad).
+ *
+ * The axis swings the camera across the direction the head cannot see well: for a top pregrasp (isTopGrasp) the
+ * horizontal axis across the robot-to-target direction, so the views look at the target's near and far sides; for
+ * a side pregrasp the vertical, so they look at its left and right. The pregrasp's own view (angle 0, when
+ * @p count is odd) comes last: the hand ends where the single-view pipeline would be. @p count < 2 or a zero arc
+ * give the pregrasp alone.
+ */
+std::vector<Eigen::Isometry3d> viewArc(const Eigen::Isometry3d& pregrasp, const Eigen::Vector3d& target,
+                                       const Eigen::Vector2d& robot, int count, double arc);
+
+/// True if @p a is within @p position (m) and @p angle (rad) of @p b: a move with an object in the hand that ended
+/// BLOCKED this close to its target did arrive; only the object's weight keeps the compliant arm from the
+/// simulator's 2 mm / 0.02 rad reach tolerance (a 1 kg object sags a 1500 N/m arm by 7 mm).
+bool closeTo(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double position, double angle);
+
 /// Empty if the position is finite and the quaternion finite and within @p tolerance of unit norm, else why not.
 std::string validatePose(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
                          double tolerance = 1e-3);

@@ -1,5 +1,6 @@
 #include "pick_executive.h"
 
+#include <grasp_adjust/prepared_cloud.h>
 #include <pcl_conversions/pcl_conversions.h>
 #include <tf2_sensor_msgs/tf2_sensor_msgs.h>
 
@@ -100,6 +101,14 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("carry_height", carry_height_, carry_height_);
   pnh_.param("approach_backoff", approach_backoff_, approach_backoff_);
   pnh_.param("carry_force", carry_force_, carry_force_);
+  pnh_.param("loaded_position_tolerance", loaded_position_tolerance_, loaded_position_tolerance_);
+  pnh_.param("loaded_angle_tolerance", loaded_angle_tolerance_, loaded_angle_tolerance_);
+  if (!(loaded_position_tolerance_ >= 0) || !(loaded_angle_tolerance_ >= 0) ||
+      !std::isfinite(loaded_position_tolerance_ + loaded_angle_tolerance_)) {
+    ROS_ERROR("pick_executive: ~loaded_position_tolerance and ~loaded_angle_tolerance must be >= 0; using 0.03, 0.1");
+    loaded_position_tolerance_ = 0.03;
+    loaded_angle_tolerance_ = 0.1;
+  }
   if (!(carry_force_ > 0) || !std::isfinite(carry_force_)) {
     ROS_ERROR("pick_executive: ~carry_force must be a positive force; using 60 N");
     carry_force_ = 60.0;
@@ -142,6 +151,41 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     tabletop_ = TabletopParams();
     auto_depth_ = 0.03;
     auto_give_up_ = 2;
+  }
+  // Multi-view (issue 8): the map of a pickup's views and the hand filter applied to every view.
+  pnh_.param("multi_view_arc", view_arc_, view_arc_);
+  pnh_.param("multi_view_head", view_head_, view_head_);
+  pnh_.param("multi_view_resolution", view_resolution_, view_resolution_);
+  pnh_.param("multi_view_gripper_range", view_gripper_range_, view_gripper_range_);
+  pnh_.param("multi_view_head_range", view_head_range_, view_head_range_);
+  pnh_.param("multi_view_half_size", view_half_size_, view_half_size_);
+  pnh_.param("multi_view_height", view_height_, view_height_);
+  pnh_.param("hand_frame", hand_frame_, std::string("r_gripper_palm_link"));
+  pnh_.param("hand_padding", hand_padding_, hand_padding_);
+  grasp_adjust::FusionParams fp;
+  fp.resolution = view_resolution_;
+  if (!std::isfinite(view_arc_) || std::abs(view_arc_) > M_PI || !fp.validate().empty() || !(view_gripper_range_ > 0) ||
+      !(view_head_range_ > 0) || !(view_half_size_ > 0) || !(view_height_ > 0) || !(hand_padding_ >= 0)) {
+    ROS_ERROR(
+        "pick_executive: ~multi_view_arc must be within [-pi, pi], ~multi_view_resolution within (0.5 mm, 1 m), the "
+        "ranges, ~multi_view_half_size and ~multi_view_height positive, ~hand_padding >= 0; multi-view parameters "
+        "back to their defaults");
+    view_arc_ = 0.6;
+    view_resolution_ = 0.005;
+    view_gripper_range_ = 0.6;
+    view_head_range_ = 1.5;
+    view_half_size_ = 0.3;
+    view_height_ = 0.45;
+    hand_padding_ = 0.01;
+  }
+  std::string hand_model_file;
+  pnh_.param("hand_model", hand_model_file, std::string());  // grasp_adjust's YAML box model; empty: its defaults
+  if (!hand_model_file.empty()) {
+    try {
+      hand_model_ = grasp_adjust::GripperModel::fromYamlFile(hand_model_file);
+    } catch (const std::exception& e) {
+      ROS_ERROR("pick_executive: ~hand_model: %s; using grasp_adjust's default model", e.what());
+    }
   }
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh_);
@@ -281,12 +325,30 @@ PickExecutive::Status PickExecutive::move(const geometry_msgs::PoseStamped& targ
 }
 
 PickExecutive::Status PickExecutive::moveReached(const geometry_msgs::PoseStamped& target, bool guarded,
-                                                 const std::string& what) {
+                                                 const std::string& what, bool loaded) {
   reactive_tactile::MoveGripperResult m;
   Status s = move(target, guarded, what, &m);
+  if (s.ok() && loaded && m.outcome == reactive_tactile::MoveGripperResult::BLOCKED &&
+      arrivedLoaded(m.final_pose, target))
+    return s;
   if (s.ok() && m.outcome != reactive_tactile::MoveGripperResult::REACHED)
     s = {PickupResult::MOTION_BLOCKED, what + ": " + moveOutcomeName(m.outcome) + ": " + m.message};
   return s;
+}
+
+bool PickExecutive::arrivedLoaded(const geometry_msgs::PoseStamped& final, const geometry_msgs::PoseStamped& target) {
+  if (final.header.frame_id.empty()) return false;
+  try {
+    const Eigen::Isometry3d target_from_final = tf2::transformToEigen(
+        tf_buffer_->lookupTransform(target.header.frame_id, final.header.frame_id, ros::Time(0), ros::Duration(0.5)));
+    const bool close = closeTo(target_from_final * fromMsg(final.pose), fromMsg(target.pose),
+                               loaded_position_tolerance_, loaded_angle_tolerance_);
+    if (close) ROS_DEBUG("pick_executive: blocked within the loaded tolerance of the target: arrived");
+    return close;
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_THROTTLE(5.0, "pick_executive: cannot compare the final pose with the target: %s", e.what());
+    return false;
+  }
 }
 
 PickExecutive::Status PickExecutive::commandGripper(double gap, double effort,
@@ -555,6 +617,94 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
                                           (clusters.empty() ? "" : ", all given up after failed pickups")};
 }
 
+PickExecutive::Status PickExecutive::lookAround(const geometry_msgs::PoseStamped& pregrasp_msg, int count,
+                                                sensor_msgs::PointCloud2ConstPtr* fused) {
+  Eigen::Isometry3d pose;
+  try {  // GIVEN may be in any frame; the map and the views are in frame_
+    pose = tf2::transformToEigen(
+               tf_buffer_->lookupTransform(frame_, pregrasp_msg.header.frame_id, ros::Time(0), ros::Duration(1.0))) *
+           fromMsg(pregrasp_msg.pose);
+  } catch (const tf2::TransformException& e) {
+    return {PickupResult::INVALID_GOAL, "multi-view: pregrasp not transformable to " + frame_ + ": " + e.what()};
+  }
+  // The views swing about the point the pregrasp looks at: its grasp's fingertips.
+  const Eigen::Vector3d target = backOff(pose, -(backoff_ + workspace_.fingertip_offset)).translation();
+  grasp_adjust::FusionParams fp;
+  fp.resolution = view_resolution_;
+  fp.workspace_min =
+      Eigen::Vector3d(target.x() - view_half_size_, target.y() - view_half_size_, workspace_.table_height - 0.02);
+  fp.workspace_max = Eigen::Vector3d(target.x() + view_half_size_, target.y() + view_half_size_,
+                                     workspace_.table_height + view_height_);
+  fusion_ = std::make_unique<grasp_adjust::CloudFusion>(fp);
+  if (view_head_) {
+    sensor_msgs::PointCloud2ConstPtr head;
+    Status s = waitCloud("head_cloud", ros::Time::now(), &head);
+    if (s.ok()) s = addToMap(head, view_head_range_);
+    if (s.code == PickupResult::PREEMPTED) return s;
+    if (!s.ok()) ROS_WARN("pick_executive: multi-view without the head: %s", s.message.c_str());
+  }
+  const std::vector<Eigen::Isometry3d> views = viewArc(pose, target, workspace_.robot, count, view_arc_);
+  sensor_msgs::PointCloud2ConstPtr cloud;
+  int seen = 0;
+  for (size_t k = 0; k < views.size(); ++k) {
+    const std::string what = "move to view " + std::to_string(k + 1) + " of " + std::to_string(views.size());
+    Status s = moveReached(toMsg(views[k], frame_), true, what);
+    const bool last = k + 1 == views.size();  // the pregrasp: the pipeline goes on from there
+    if (!s.ok() && (last || s.code == PickupResult::PREEMPTED)) return s;
+    if (!s.ok()) {
+      ROS_WARN("pick_executive: multi-view: %s; view skipped", s.message.c_str());
+      continue;
+    }
+    s = sense(ros::Time::now(), &cloud);
+    if (s.ok()) s = addToMap(cloud, view_gripper_range_);
+    if (!s.ok()) return s;
+    ++seen;
+  }
+  ROS_INFO("pick_executive: multi-view: %d gripper views%s fused, %zu occupied voxels", seen,
+           view_head_ ? " and the head's" : "", fusion_->occupiedCentres().size());
+  return mapCloud(cloud->header.stamp, fused);
+}
+
+PickExecutive::Status PickExecutive::addToMap(const sensor_msgs::PointCloud2ConstPtr& msg, double max_range) {
+  if (!fusion_) return {PickupResult::NOTHING_SEEN, "multi-view: no map"};
+  Eigen::Isometry3f map_from_sensor, hand_from_sensor;
+  try {
+    map_from_sensor = tf2::transformToEigen(tf_buffer_->lookupTransform(frame_, msg->header.frame_id, msg->header.stamp,
+                                                                        ros::Duration(1.0)))
+                          .cast<float>();
+    hand_from_sensor = tf2::transformToEigen(tf_buffer_->lookupTransform(hand_frame_, msg->header.frame_id,
+                                                                         msg->header.stamp, ros::Duration(1.0)))
+                           .cast<float>();
+  } catch (const tf2::TransformException& e) {
+    return {PickupResult::NOTHING_SEEN, "multi-view: cloud from " + msg->header.frame_id + " not added: " + e.what()};
+  }
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  pcl::fromROSMsg(*msg, cloud);
+  // The hand's own fingers in a view (or the hand in the head's view) would stay in the map as obstacles.
+  grasp_adjust::removeHandPoints(cloud, hand_model_, hand_from_sensor, static_cast<float>(hand_padding_));
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(cloud.size());
+  for (const auto& p : cloud)
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+      points.push_back(map_from_sensor * Eigen::Vector3f(p.x, p.y, p.z));
+  const grasp_adjust::InsertStats st = fusion_->insert(points, map_from_sensor.translation(), max_range);
+  ROS_DEBUG("pick_executive: multi-view: %zu of %zu points from %s in the map", st.points_used, st.points_in,
+            msg->header.frame_id.c_str());
+  return {};
+}
+
+PickExecutive::Status PickExecutive::mapCloud(const ros::Time& stamp, sensor_msgs::PointCloud2ConstPtr* out) const {
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (const Eigen::Vector3f& c : fusion_->occupiedCentres()) cloud.push_back(pcl::PointXYZ(c.x(), c.y(), c.z()));
+  if (cloud.empty()) return {PickupResult::NOTHING_SEEN, "multi-view: the fused map holds no occupied voxel"};
+  sensor_msgs::PointCloud2Ptr msg(new sensor_msgs::PointCloud2);
+  pcl::toROSMsg(cloud, *msg);
+  msg->header.frame_id = frame_;
+  msg->header.stamp = stamp;
+  *out = msg;
+  return {};
+}
+
 PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* result) {
   // --- Goal checks: nothing moves for an invalid goal.
   const double lift = goal.lift_height == 0.0 ? 0.1 : goal.lift_height;
@@ -578,7 +728,9 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
 
   startPhase(Phase::kSense);
   sensor_msgs::PointCloud2ConstPtr cloud;
-  s = sense(ros::Time::now(), &cloud);
+  const bool multi_view = goal.views > 1;
+  fusion_.reset();
+  s = multi_view ? lookAround(pregrasp, goal.views, &cloud) : sense(ros::Time::now(), &cloud);
   endPhase(result);
   if (!s.ok()) return s;
 
@@ -599,6 +751,9 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
 
     startPhase(Phase::kSense);
     s = sense(ros::Time::now(), &cloud);
+    // Multi-view: the new pregrasp's view joins the map, and the local search plans on the map.
+    if (s.ok() && multi_view) s = addToMap(cloud, view_gripper_range_);
+    if (s.ok() && multi_view) s = mapCloud(cloud->header.stamp, &cloud);
     endPhase(result);
     if (!s.ok()) return s;
   }
@@ -620,7 +775,7 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
   startPhase(Phase::kLift);
   geometry_msgs::PoseStamped up = hand;  // world or base_footprint: both z up
   up.pose.position.z += lift;
-  s = moveReached(up, false, "lift");
+  s = moveReached(up, false, "lift", true);
   const ros::Time lifted = ros::Time::now();
   endPhase(result);
   if (!s.ok()) return s;
@@ -651,6 +806,8 @@ PickExecutive::Status PickExecutive::carry(const geometry_msgs::PoseStamped& tar
     const auto r = move_client_->getResult();
     if (!r->final_pose.header.frame_id.empty()) last_pose_ = r->final_pose;
     if (r->outcome == reactive_tactile::MoveGripperResult::REACHED) return {};
+    if (r->outcome == reactive_tactile::MoveGripperResult::BLOCKED && arrivedLoaded(r->final_pose, goal.target_pose))
+      return {};
     if (r->outcome != reactive_tactile::MoveGripperResult::BLOCKED || attempt >= 1)
       return {PickupResult::MOTION_BLOCKED, what + ": " + moveOutcomeName(r->outcome) + ": " + r->message};
     ROS_WARN("pick_executive: %s: %s; trying once more", what.c_str(), r->message.c_str());
@@ -749,6 +906,7 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
   pickup.use_global = goal.use_global;
   pickup.use_reactive = goal.use_reactive;
   pickup.skip_local = goal.skip_local;
+  pickup.views = goal.views;
   pickup.lift_height = goal.lift_height == 0.0 ? clear_lift_ : goal.lift_height;
   auto stop = [result](int32_t code, const std::string& message) {
     result->stop_code = code;

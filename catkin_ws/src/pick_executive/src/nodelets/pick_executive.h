@@ -13,6 +13,8 @@
 #include <actionlib/client/simple_action_client.h>
 #include <actionlib/server/simple_action_server.h>
 #include <grasp_adjust/AdjustGraspAction.h>
+#include <grasp_adjust/cloud_fusion.h>
+#include <grasp_adjust/gripper_model.h>
 #include <reactive_tactile/GripperCommandAction.h>
 #include <reactive_tactile/MoveGripperAction.h>
 #include <reactive_tactile/PressureState.h>
@@ -84,6 +86,14 @@ class PickExecutive {
   /// Waits (wall time, cloud_timeout) for a cloud on @p topic stamped after @p after; subscribed only meanwhile.
   Status waitCloud(const std::string& topic, const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
   Status run(const PickupGoal& goal, PickupResult* result);
+  /// Multi-view SENSE: a fresh map around the pregrasp's target, the head cloud (~multi_view_head) and @p count
+  /// gripper views on viewArc fused in it (a view whose move is blocked is skipped, the last is the pregrasp's own);
+  /// @p fused is the map's cloud. Also takes the pad baselines (as sense()).
+  Status lookAround(const geometry_msgs::PoseStamped& pregrasp, int count, sensor_msgs::PointCloud2ConstPtr* fused);
+  /// Inserts @p cloud into fusion_ from its sensor origin (tf at its stamp), the hand's own points removed.
+  Status addToMap(const sensor_msgs::PointCloud2ConstPtr& cloud, double max_range);
+  /// The map's occupied voxel centres as a cloud in frame_, stamped @p stamp; NOTHING_SEEN if there are none.
+  Status mapCloud(const ros::Time& stamp, sensor_msgs::PointCloud2ConstPtr* cloud) const;
   void startPhase(Phase phase);
   void endPhase(PickupResult* result);
 
@@ -97,8 +107,13 @@ class PickExecutive {
 
   Status move(const geometry_msgs::PoseStamped& target, bool guarded, const std::string& what,
               reactive_tactile::MoveGripperResult* out);
-  /// move(), and MOTION_BLOCKED (naming @p what and the outcome) unless it ended REACHED.
-  Status moveReached(const geometry_msgs::PoseStamped& target, bool guarded, const std::string& what);
+  /// move(), and MOTION_BLOCKED (naming @p what and the outcome) unless it ended REACHED, or, @p loaded (an object
+  /// in the hand), BLOCKED within ~loaded_tolerance of the target (arrivedLoaded).
+  Status moveReached(const geometry_msgs::PoseStamped& target, bool guarded, const std::string& what,
+                     bool loaded = false);
+  /// True if a move with an object in the hand that ended BLOCKED at @p final stopped within ~loaded_tolerance
+  /// (position, angle) of @p target.
+  bool arrivedLoaded(const geometry_msgs::PoseStamped& final, const geometry_msgs::PoseStamped& target);
   Status commandGripper(double gap, double effort, reactive_tactile::GripperCommandResult* out);
   /// A cloud stamped after @p after (and pad baselines from samples after it).
   Status sense(const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
@@ -126,6 +141,18 @@ class PickExecutive {
   std::vector<std::pair<Eigen::Vector3d, int>> auto_failures_;
   bool have_auto_target_ = false;
   Eigen::Vector3d auto_target_ = Eigen::Vector3d::Zero();
+  // Multi-view (config/pick_executive.yaml).
+  double view_arc_ = 0.6;            ///< rad swept by the views (viewArc)
+  bool view_head_ = true;            ///< the head cloud goes into the map first
+  double view_resolution_ = 0.005;   ///< m, map voxels
+  double view_gripper_range_ = 0.6;  ///< m, gripper camera's useful range (30 mm baseline)
+  double view_head_range_ = 1.5;     ///< m, head camera's
+  double view_half_size_ = 0.3;      ///< m, the map spans the target +- this in x and y
+  double view_height_ = 0.45;        ///< m, ... and from the table up to this above it
+  std::string hand_frame_;           ///< frame of G, for removing the hand's own points from every view
+  double hand_padding_ = 0.01;       ///< m around the hand model's boxes
+  grasp_adjust::GripperModel hand_model_;
+  std::unique_ptr<grasp_adjust::CloudFusion> fusion_;  ///< the running pickup's map (multi-view only)
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::string frame_;
@@ -139,6 +166,7 @@ class PickExecutive {
   Eigen::Vector3d bin_position_{0.6, -0.65, 0.8};
   double carry_height_ = 1.25, transfer_speed_ = 0.1, clear_lift_ = 0.1, approach_backoff_ = 0.2;
   double carry_force_ = 60.0;
+  double loaded_position_tolerance_ = 0.03, loaded_angle_tolerance_ = 0.1;
   int max_consecutive_failures_ = 2, max_attempts_ = 20;
   std::vector<std::string> finger_joints_;
 
