@@ -45,18 +45,23 @@ target_link_libraries(grasp_adjust_fusion ${OCTOMAP_LIBRARIES})
 target_compile_options(grasp_adjust_core PRIVATE -ffp-contract=off)
 
 # Thin ROS layer.
-add_library(grasp_adjust_nodelets src/nodelets/adjust_grasp_server.cpp src/nodelets/adjust_grasp_nodelet.cpp
-  src/nodelets/ros_conversions.cpp)
-target_link_libraries(grasp_adjust_nodelets grasp_adjust_core ${catkin_LIBRARIES})
+# Message conversions shared by the search and fusion nodelets.
+add_library(grasp_adjust_ros src/nodelets/ros_conversions.cpp)
+target_link_libraries(grasp_adjust_ros grasp_adjust_core ${catkin_LIBRARIES})
+add_dependencies(grasp_adjust_ros ${PROJECT_NAME}_generate_messages_cpp)
+add_library(grasp_adjust_nodelets src/nodelets/adjust_grasp_server.cpp src/nodelets/adjust_grasp_nodelet.cpp)
+target_link_libraries(grasp_adjust_nodelets grasp_adjust_ros grasp_adjust_core ${catkin_LIBRARIES})
 add_library(grasp_adjust_fusion_nodelets src/nodelets/cloud_fusion_server.cpp src/nodelets/cloud_fusion_nodelet.cpp)
-target_link_libraries(grasp_adjust_fusion_nodelets grasp_adjust_fusion ${PCL_LIBRARIES} ${catkin_LIBRARIES})
+target_link_libraries(grasp_adjust_fusion_nodelets grasp_adjust_ros grasp_adjust_fusion grasp_adjust_core
+  ${PCL_LIBRARIES} ${catkin_LIBRARIES})
 add_dependencies(grasp_adjust_fusion_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 add_dependencies(grasp_adjust_nodelets ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 
 add_executable(adjust_grasp_node src/nodelets/adjust_grasp_node.cpp)
 target_link_libraries(adjust_grasp_node grasp_adjust_nodelets ${catkin_LIBRARIES})
 
-install(TARGETS grasp_adjust_core grasp_adjust_fusion grasp_adjust_fusion_nodelets grasp_adjust_nodelets adjust_grasp_node
+install(TARGETS grasp_adjust_core grasp_adjust_fusion grasp_adjust_ros grasp_adjust_fusion_nodelets grasp_adjust_nodelets
+  adjust_grasp_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -85,7 +90,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(pr2_sim_bullet REQUIRED)
   add_rostest_gtest(${PROJECT_NAME}_test_fusion_sim test/fusion_sim.test test/test_fusion_sim.cpp)
   target_include_directories(${PROJECT_NAME}_test_fusion_sim SYSTEM PRIVATE ${pr2_sim_bullet_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_test_fusion_sim ${catkin_LIBRARIES})
+  target_link_libraries(${PROJECT_NAME}_test_fusion_sim grasp_adjust_core ${catkin_LIBRARIES})
   add_rostest_gtest(${PROJECT_NAME}_test_action_server test/action_server.test test/test_action_server.cpp)
   target_link_libraries(${PROJECT_NAME}_test_action_server grasp_adjust_testing ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_action_server ${PROJECT_NAME}_generate_messages_cpp)

@@ -1,11 +1,17 @@
-// Cloud fusion on simulated gripper clouds (rostest: test/fusion_sim.test): a removed box vanishes from the map.
+// Cloud fusion on simulated gripper clouds (rostest: test/fusion_sim.test): a removed box vanishes from the map;
+// the hand filter keeps the camera's own fingers out of it.
+#include "grasp_adjust/gripper_model.h"
 #include "pr2_sim_bullet/LoadScene.h"
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <ros/topic.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <ros/package.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
 namespace {
 
@@ -25,7 +31,42 @@ int boxVoxelsAfter(ros::NodeHandle& nh, double seconds) {
   return map ? boxVoxels(*map) : -1;
 }
 
+/// Occupied voxels of the map on @p topic inside the palm or finger boxes of the hand at its current pose.
+int handVoxels(ros::NodeHandle& nh, const std::string& topic, const tf2_ros::Buffer& tf) {
+  const auto map = ros::topic::waitForMessage<sensor_msgs::PointCloud2>(topic, nh, ros::Duration(20));
+  if (!map) return -1;
+  const auto palm = tf2::transformToEigen(
+      tf.lookupTransform(map->header.frame_id, "r_gripper_palm_link", ros::Time(0), ros::Duration(5)));
+  const grasp_adjust::GripperModel model =
+      grasp_adjust::GripperModel::fromYamlFile(ros::package::getPath("grasp_adjust") + "/config/gripper_model.yaml");
+  std::vector<Eigen::Vector3f> points;
+  for (sensor_msgs::PointCloud2ConstIterator<float> it(*map, "x"); it != it.end(); ++it)
+    points.emplace_back(it[0], it[1], it[2]);
+  int n = 0;
+  for (const auto id : {grasp_adjust::BoxId::kPalm, grasp_adjust::BoxId::kLeftFinger, grasp_adjust::BoxId::kRightFinger})
+    n += static_cast<int>(model.pointsInBox(points, palm.cast<float>(), id).size());
+  return n;
+}
+
 }  // namespace
+
+TEST(FusionOnTheSimulator, TheHandFilterKeepsTheFingersOutOfTheMap) {
+  ros::NodeHandle nh;
+  tf2_ros::Buffer tf;
+  tf2_ros::TransformListener listener(tf);
+  // Both maps fill while the hand looks at the box; the unfiltered one gets the fingers the camera sees.
+  int unfiltered = 0;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(90);
+  while (unfiltered < 5 && ros::WallTime::now() < deadline) {
+    ros::WallDuration(2.0).sleep();
+    unfiltered = handVoxels(nh, "cloud_fusion_unfiltered/occupied_cloud", tf);
+  }
+  RecordProperty("hand_voxels_unfiltered", unfiltered);
+  ASSERT_GE(unfiltered, 5) << "the camera does not see the fingers: nothing for the filter to do";
+  const int filtered = handVoxels(nh, "cloud_fusion/occupied_cloud", tf);
+  RecordProperty("hand_voxels_filtered", filtered);
+  EXPECT_EQ(filtered, 0) << "the hand's own points are in the filtered map";
+}
 
 TEST(FusionOnTheSimulator, ARemovedBoxVanishesAfterTheNextViews) {
   ros::NodeHandle nh;

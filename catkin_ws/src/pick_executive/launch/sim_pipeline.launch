@@ -17,6 +17,8 @@
        doc="frames the stereo chain matches: textured (projector lit), plain (unlit) or raw (all; with projector_mode 0)"/>
   <!-- organised cloud: grasp_adjust's integral-image normals need it; it crops and voxel-filters itself -->
   <arg name="cloud" default="gripper_stereo/points2"/>
+  <arg name="fused_map" default="false"
+       doc="also fuse the gripper and head clouds in grasp_adjust's cloud_fusion (OctoMap) and let grasp_adjust's own input (the tester's goals) be the map; the executive's pickups send their clouds in the goal (multi-view: Pickup views)"/>
 
   <include file="$(find pr2_sim_bullet)/launch/sim.launch">
     <arg name="scene" value="$(arg scene)"/>
@@ -43,10 +45,17 @@
     <arg name="projector_backend" value="none"/>
     <arg name="crop_frame" value="base_footprint"/>
   </include>
+  <include if="$(arg fused_map)" file="$(find grasp_adjust)/launch/cloud_fusion.launch">
+    <arg name="manager" value="sim_manager"/>
+    <arg name="start_manager" value="false"/>
+    <arg name="clouds" value="[$(arg cloud), head_stereo/points2]"/>
+    <arg name="max_ranges" value="[0.6, 1.5]"/>
+    <arg name="self_frame" value="r_gripper_palm_link"/>
+  </include>
   <include file="$(find grasp_adjust)/launch/grasp_adjust.launch">
     <arg name="manager" value="sim_manager"/>
     <arg name="start_manager" value="false"/>
-    <arg name="cloud" value="$(arg cloud)"/>
+    <arg name="cloud" value="$(eval 'cloud_fusion/occupied_cloud' if arg('fused_map') else arg('cloud'))"/>
     <arg name="working_frame" value="base_footprint"/>
     <arg name="self_frame" value="r_gripper_palm_link"/>
   </include>

@@ -9,16 +9,6 @@
 
 namespace grasp_adjust {
 
-namespace {
-bool hasXyzFields(const sensor_msgs::PointCloud2& cloud) {
-  int found = 0;
-  for (const auto& f : cloud.fields) {
-    if ((f.name == "x" || f.name == "y" || f.name == "z") && f.datatype == sensor_msgs::PointField::FLOAT32) ++found;
-  }
-  return found == 3;
-}
-}  // namespace
-
 AdjustGraspServer::AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),

@@ -1,9 +1,11 @@
 #include "cloud_fusion_server.h"
 
+#include "grasp_adjust/prepared_cloud.h"
+#include "ros_conversions.h"
+
 #include <pcl/features/normal_3d.h>
 #include <pcl/point_types.h>
 #include <pcl_conversions/pcl_conversions.h>
-#include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -36,6 +38,20 @@ CloudFusionServer::CloudFusionServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   }
   fusion_ = std::make_unique<CloudFusion>(p);
   tf_timeout_ = pnh_.param("tf_timeout", 0.1);  // s to wait for a cloud's transform
+  self_frame_ = pnh_.param<std::string>("self_frame", "");  // frame G of the hand; empty: no hand filter
+  self_padding_ = pnh_.param("self_padding", 0.01);         // m around the hand model's boxes
+  if (!(self_padding_ >= 0) || !std::isfinite(self_padding_)) {
+    ROS_ERROR("cloud_fusion: ~self_padding must be a non-negative distance in m; using 0.01");
+    self_padding_ = 0.01;
+  }
+  const std::string model_file = pnh_.param<std::string>("gripper_model", "");  // YAML; empty: design-notes model
+  if (!model_file.empty()) {
+    try {
+      hand_model_ = GripperModel::fromYamlFile(model_file);
+    } catch (const std::exception& e) {
+      ROS_ERROR("cloud_fusion: %s; keeping the default gripper model", e.what());
+    }
+  }
   // ~clouds: topics; ~max_ranges: m per topic (the gripper camera is accurate to about 0.6 m, the head's farther).
   std::vector<std::string> topics = {"gripper_stereo/points2"};
   std::vector<double> ranges = {0.6};
@@ -73,17 +89,32 @@ void CloudFusionServer::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud, d
                        cloud->header.frame_id.c_str(), map_frame_.c_str(), e.what());
     return;
   }
-  std::vector<Eigen::Vector3f> points;
-  points.reserve(static_cast<size_t>(cloud->width) * cloud->height);
-  try {
-    for (sensor_msgs::PointCloud2ConstIterator<float> it(*cloud, "x"); it != it.end(); ++it) {
-      if (std::isfinite(it[0]) && std::isfinite(it[1]) && std::isfinite(it[2]))
-        points.push_back(map_sensor * Eigen::Vector3f(it[0], it[1], it[2]));
+  Eigen::Isometry3f hand_sensor = Eigen::Isometry3f::Identity();
+  if (!self_frame_.empty()) {
+    try {
+      hand_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(self_frame_, cloud->header.frame_id,
+                                                                     cloud->header.stamp, ros::Duration(tf_timeout_)))
+                        .cast<float>();
+    } catch (const tf2::TransformException& e) {
+      ROS_ERROR_THROTTLE(2.0, "cloud_fusion: cloud from %s skipped, no transform to ~self_frame %s: %s",
+                         cloud->header.frame_id.c_str(), self_frame_.c_str(), e.what());
+      return;
     }
-  } catch (const std::runtime_error& e) {
-    ROS_ERROR_THROTTLE(2.0, "cloud_fusion: cloud from %s skipped: %s", cloud->header.frame_id.c_str(), e.what());
+  }
+  if (!hasXyzFields(*cloud) || cloud->data.size() < static_cast<size_t>(cloud->row_step) * cloud->height) {
+    ROS_ERROR_THROTTLE(2.0, "cloud_fusion: cloud from %s skipped: no float32 x, y, z fields or truncated data",
+                       cloud->header.frame_id.c_str());
     return;
   }
+  pcl::PointCloud<pcl::PointXYZ> sensor_points;
+  pcl::fromROSMsg(*cloud, sensor_points);
+  if (!self_frame_.empty())
+    removeHandPoints(sensor_points, hand_model_, hand_sensor, static_cast<float>(self_padding_));
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(sensor_points.size());
+  for (const auto& p : sensor_points)
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+      points.push_back(map_sensor * Eigen::Vector3f(p.x, p.y, p.z));
   if (points.empty()) {
     ROS_WARN_THROTTLE(5.0, "cloud_fusion: cloud from %s has no finite points", cloud->header.frame_id.c_str());
     return;

@@ -3,6 +3,7 @@
 #include "grasp_adjust/ClearBox.h"
 #include "grasp_adjust/SaveMap.h"
 #include "grasp_adjust/cloud_fusion.h"
+#include "grasp_adjust/gripper_model.h"
 
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -24,7 +25,10 @@ namespace grasp_adjust {
  * Subscribes to every topic of `~clouds` (always: the map must see every view, so this node is not lazy);
  * publishes `~occupied_cloud` (PointCloud2 of occupied voxel centres with normals estimated from the map, oriented
  * towards the last sensor: grasp_adjust's input) and `~occupied_markers` (MarkerArray, one cube list) at most every
- * `~publish_period` and only while subscribed; services `~reset`, `~clear_box`, `~save`.
+ * `~publish_period` and only while subscribed; services `~reset`, `~clear_box`, `~save`. With `~self_frame` set
+ * (frame G of the hand carrying a camera), points inside the hand's box model (`~gripper_model`, padded by
+ * `~self_padding`) are dropped from every cloud first: the fingers a gripper camera sees would otherwise stay in
+ * the map as obstacles wherever the hand has looked from.
  */
 class CloudFusionServer {
  public:
@@ -39,6 +43,9 @@ class CloudFusionServer {
 
   ros::NodeHandle nh_, pnh_;
   std::string map_frame_;
+  std::string self_frame_;  ///< empty: no hand filter
+  double self_padding_ = 0.01;
+  GripperModel hand_model_;
   double tf_timeout_ = 0.1;
   std::mutex mutex_;
   std::unique_ptr<CloudFusion> fusion_;

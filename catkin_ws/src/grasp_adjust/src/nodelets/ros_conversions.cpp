@@ -7,6 +7,14 @@
 
 namespace grasp_adjust {
 
+bool hasXyzFields(const sensor_msgs::PointCloud2& cloud) {
+  int found = 0;
+  for (const auto& f : cloud.fields) {
+    if ((f.name == "x" || f.name == "y" || f.name == "z") && f.datatype == sensor_msgs::PointField::FLOAT32) ++found;
+  }
+  return found == 3;
+}
+
 std::string poseFromMsg(const geometry_msgs::Pose& msg, Eigen::Isometry3d& out, double tolerance) {
   const auto& q = msg.orientation;
   const auto& p = msg.position;

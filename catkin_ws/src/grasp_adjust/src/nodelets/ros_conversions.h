@@ -20,6 +20,9 @@ namespace grasp_adjust {
 /// whose norm differs from 1 by more than @p tolerance).
 std::string poseFromMsg(const geometry_msgs::Pose& msg, Eigen::Isometry3d& out, double tolerance = 1e-3);
 
+/// True if @p cloud has float32 fields x, y and z.
+bool hasXyzFields(const sensor_msgs::PointCloud2& cloud);
+
 /// Fills a candidate message (pose in @p frame_id at @p stamp).
 GraspCandidate candidateToMsg(const GraspResult& r, double cost, const std::string& frame_id, const ros::Time& stamp);
 
