@@ -213,11 +213,11 @@ int main(int argc, char** argv) {
 namespace {
 
 /// Points filling the detergent bottle of figure2_detergent.yaml (objects/detergent_bottle.urdf: its two boxes, in
-/// the link frame) every 3 mm, posed at @p world_from_object: the ground truth a grasp's boxes must not enter.
+/// the link frame at the body's centre) every 3 mm, posed at @p world_from_object: the ground truth a grasp's boxes must not enter.
 std::vector<Eigen::Vector3f> bottleVolume(const Eigen::Isometry3f& world_from_object) {
   const struct {
     Eigen::Vector3f centre, size;
-  } boxes[] = {{{0, 0, 0.06f}, {0.05f, 0.08f, 0.12f}}, {{0.045f, 0, 0.045f}, {0.04f, 0.07f, 0.09f}}};
+  } boxes[] = {{{0, 0, 0}, {0.05f, 0.08f, 0.12f}}, {{0.045f, 0, -0.015f}, {0.04f, 0.07f, 0.09f}}};
   std::vector<Eigen::Vector3f> points;
   for (const auto& b : boxes) {
     const Eigen::Vector3f lo = b.centre - b.size / 2;
@@ -323,6 +323,6 @@ TEST_F(SimScenarios, MultiViewMapAvoidsTheCollisionOfTheHeadOnlyPlan) {
               describe(r->chosen_grasp.pose).c_str(), fused_hits);
   EXPECT_EQ(fused_hits, 0u) << "planned on the fused map, the grasp still enters the bottle";
   // Whether the lift holds is the reactive grasp's matter, not the map's: the collision-free grasp on the 0.6 kg
-  // bottle's top 3 cm held in one of two runs (the pads slipped in the other), so it is reported, not required.
+  // bottle's top 3 cm held in two of three runs (the pads slipped in the other), so it is reported, not required.
   std::printf("  multi-view pickup: %s\n", r->success ? "held after the lift" : r->error_message.c_str());
 }

@@ -8,4 +8,4 @@ objects:
   - name: detergent_bottle
     shape: urdf
     file: objects/detergent_bottle.urdf
-    pose: {xyz: [0.6, 0.0, 0.75], rpy: [0, 0, 0]}
+    pose: {xyz: [0.6, 0.0, 0.81], rpy: [0, 0, 0]}  # the body's centre, 6 cm above the table
