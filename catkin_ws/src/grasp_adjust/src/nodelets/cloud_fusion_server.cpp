@@ -37,7 +37,7 @@ CloudFusionServer::CloudFusionServer(ros::NodeHandle nh, ros::NodeHandle pnh)
     p = FusionParams();
   }
   fusion_ = std::make_unique<CloudFusion>(p);
-  tf_timeout_ = pnh_.param("tf_timeout", 0.1);  // s to wait for a cloud's transform
+  tf_timeout_ = pnh_.param("tf_timeout", 0.1);              // s to wait for a cloud's transform
   self_frame_ = pnh_.param<std::string>("self_frame", "");  // frame G of the hand; empty: no hand filter
   self_padding_ = pnh_.param("self_padding", 0.01);         // m around the hand model's boxes
   if (!(self_padding_ >= 0) || !std::isfinite(self_padding_)) {
@@ -79,28 +79,21 @@ CloudFusionServer::CloudFusionServer(ros::NodeHandle nh, ros::NodeHandle pnh)
 }
 
 void CloudFusionServer::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud, double max_range) {
-  Eigen::Isometry3f map_sensor;
-  try {
-    map_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(map_frame_, cloud->header.frame_id,
-                                                                  cloud->header.stamp, ros::Duration(tf_timeout_)))
-                     .cast<float>();
-  } catch (const tf2::TransformException& e) {
-    ROS_ERROR_THROTTLE(2.0, "cloud_fusion: cloud from %s skipped, no transform to %s: %s",
-                       cloud->header.frame_id.c_str(), map_frame_.c_str(), e.what());
-    return;
-  }
-  Eigen::Isometry3f hand_sensor = Eigen::Isometry3f::Identity();
-  if (!self_frame_.empty()) {
+  // Transform from the cloud's frame to @p frame at its stamp; false (logged, throttled) if tf has none.
+  auto lookup = [&](const std::string& frame, Eigen::Isometry3f* out) {
     try {
-      hand_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(self_frame_, cloud->header.frame_id,
-                                                                     cloud->header.stamp, ros::Duration(tf_timeout_)))
-                        .cast<float>();
+      *out = tf2::transformToEigen(tf_buffer_.lookupTransform(frame, cloud->header.frame_id, cloud->header.stamp,
+                                                              ros::Duration(tf_timeout_)))
+                 .cast<float>();
+      return true;
     } catch (const tf2::TransformException& e) {
-      ROS_ERROR_THROTTLE(2.0, "cloud_fusion: cloud from %s skipped, no transform to ~self_frame %s: %s",
-                         cloud->header.frame_id.c_str(), self_frame_.c_str(), e.what());
-      return;
+      ROS_ERROR_THROTTLE(2.0, "cloud_fusion: cloud from %s skipped, no transform to %s: %s",
+                         cloud->header.frame_id.c_str(), frame.c_str(), e.what());
+      return false;
     }
-  }
+  };
+  Eigen::Isometry3f map_sensor, hand_sensor = Eigen::Isometry3f::Identity();
+  if (!lookup(map_frame_, &map_sensor) || (!self_frame_.empty() && !lookup(self_frame_, &hand_sensor))) return;
   if (!hasXyzFields(*cloud) || cloud->data.size() < static_cast<size_t>(cloud->row_step) * cloud->height) {
     ROS_ERROR_THROTTLE(2.0, "cloud_fusion: cloud from %s skipped: no float32 x, y, z fields or truncated data",
                        cloud->header.frame_id.c_str());

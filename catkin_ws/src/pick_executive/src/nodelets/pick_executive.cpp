@@ -660,9 +660,11 @@ PickExecutive::Status PickExecutive::lookAround(const geometry_msgs::PoseStamped
     if (!s.ok()) return s;
     ++seen;
   }
-  ROS_INFO("pick_executive: multi-view: %d gripper views%s fused, %zu occupied voxels", seen,
-           view_head_ ? " and the head's" : "", fusion_->occupiedCentres().size());
-  return mapCloud(cloud->header.stamp, fused);
+  const Status s = mapCloud(cloud->header.stamp, fused);
+  // The count from the map's cloud: listing the occupied voxels walks the whole tree, once is enough.
+  ROS_INFO("pick_executive: multi-view: %d gripper views%s fused, %u occupied voxels", seen,
+           view_head_ ? " and the head's" : "", s.ok() ? (*fused)->width * (*fused)->height : 0u);
+  return s;
 }
 
 PickExecutive::Status PickExecutive::addToMap(const sensor_msgs::PointCloud2ConstPtr& msg, double max_range) {
