@@ -17,6 +17,11 @@ translation_step: 0.002
 rotation_step: 0.05
 min_space_points: 15      # design notes: "at least 15 points in the space box for a good grasp"
 max_collision_points: 0
+# Ours: a global search with nothing viable runs once more on a grid centred on the object nearest the pivot (points
+# within recentre_radius m of the nearest one); the paper's grid reaches only 6 cm, the basin target is 10 cm.
+recentre: true
+recentre_radius: 0.05
+recentre_depth: 0.05      # m: points farther behind the pivot along the approach (the hand's own speckle) are not objects
 # Cloud: 3 mm voxels, 5 mm table margin, clouds older than 2 s are stale.
 voxel_size: 0.003
 table_margin: 0.005

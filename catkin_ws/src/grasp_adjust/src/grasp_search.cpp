@@ -45,6 +45,66 @@ std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, cons
   return out;
 }
 
+bool recentredIntended(const PreparedCloud& cloud, const PoseFrame& frame, const SearchParams& params,
+                       Eigen::Isometry3d* moved) {
+  const auto axes = gridAxes(frame.intended());
+  const Eigen::Vector3f a1 = axes.first.cast<float>(), a2 = axes.second.cast<float>();
+  const Eigen::Vector3f pivot = frame.pivotWorld().cast<float>();
+  // Points more than recentre_depth behind the pivot along the approach lie between it and the camera, where the
+  // objects to grasp are not, but the stereo mismatches at the edges of the hand's own fingers are.
+  const Eigen::Vector3f approach = frame.intended().linear().col(0).cast<float>();
+  const float depth = static_cast<float>(params.recentre_depth);
+  std::vector<Eigen::Vector2f> q;  // points in the grid plane, relative to the pivot
+  q.reserve(cloud.size());
+  for (const Eigen::Vector3f& p : cloud.points()) {
+    if ((p - pivot).dot(approach) < -depth) continue;
+    q.emplace_back((p - pivot).dot(a1), (p - pivot).dot(a2));
+  }
+  std::vector<uint32_t> order(q.size());
+  for (uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](uint32_t a, uint32_t b) { return q[a].squaredNorm() < q[b].squaredNorm(); });
+  const float r2 = static_cast<float>(params.recentre_radius * params.recentre_radius);
+  std::vector<bool> rejected(q.size(), false);
+  // Mean shift from the nearest point: the centroid of the points within the radius, moved until it settles, so it
+  // climbs from the object's near rim to its middle without reaching past it to a neighbour. A window that ends
+  // with fewer points than a viable grasp needs in its space box is speckle (stereo mismatches at the fingers'
+  // edges): its points are set aside and the next nearest point seeds again.
+  for (int seeds = 0; seeds < 20; ++seeds) {
+    const auto seed = std::find_if(order.begin(), order.end(), [&](uint32_t k) { return !rejected[k]; });
+    if (seed == order.end()) return false;
+    Eigen::Vector2f centre = q[*seed];
+    size_t n = 0;
+    for (int iteration = 0; iteration < 10; ++iteration) {
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      n = 0;
+      for (const Eigen::Vector2f& p : q) {
+        if ((p - centre).squaredNorm() > r2) continue;
+        sum += p.cast<double>();
+        ++n;
+      }
+      if (n == 0) break;  // not on the first pass (the seed itself); later, the window is centred on its own mean
+      const Eigen::Vector2f next = (sum / static_cast<double>(n)).cast<float>();
+      const bool settled = (next - centre).norm() < 1e-3f;
+      centre = next;
+      if (settled) break;
+    }
+    if (n < params.min_space_points) {
+      for (size_t k = 0; k < q.size(); ++k) {
+        if ((q[k] - centre).squaredNorm() <= r2 || (q[k] - q[*seed]).squaredNorm() <= r2) rejected[k] = true;
+      }
+      rejected[*seed] = true;
+      continue;
+    }
+    if (centre.norm() < params.grid_cell) return false;
+    *moved = Eigen::Translation3d(static_cast<double>(centre.x()) * axes.first +
+                                  static_cast<double>(centre.y()) * axes.second) *
+             frame.intended();
+    return true;
+  }
+  return false;
+}
+
 std::string validate(const SearchParams& p) {
   if (p.grid_size < 1 || p.grid_size > 101) return "grid_size must be in 1..101";
   if (!(p.grid_cell > 0 && p.grid_cell < 1)) return "grid_cell must be in (0, 1) m";
@@ -53,6 +113,8 @@ std::string validate(const SearchParams& p) {
   if (!(std::abs(p.rotation_offset) <= M_PI)) return "rotation_offset must be in [-pi, pi]";
   if (p.coarse_steps < 0 || p.max_deep_steps < 0) return "step counts must not be negative";
   if (p.deep_candidates < 1) return "deep_candidates must be at least 1";
+  if (!(p.recentre_radius > 0 && p.recentre_radius < 1)) return "recentre_radius must be in (0, 1) m";
+  if (!(p.recentre_depth > 0)) return "recentre_depth must be > 0 m";
   return {};
 }
 

@@ -178,6 +178,57 @@ TEST(Search, GlobalSearchFindsObjectSixCentimetresAway) {
   }
 }
 
+TEST(Search, RecentringMovesTheGridOntoTheNearestObject) {
+  // A can 11 cm off the pregrasp, another 20 cm off the other way: the grid moves onto the nearer one only.
+  Scene scene;
+  scene.shapes.push_back(cylinderOnTable(0.11, 0.0, 0.066, 0.10));
+  scene.shapes.push_back(cylinderOnTable(-0.20, 0.05, 0.066, 0.10));
+  const Eigen::Isometry3d intended = topGrasp({0.0, 0.0, 0.09}, 0.0);
+  const SearchRun run = runSearch(scene, intended, SearchMode::kGlobal);
+  const PoseFrame frame(intended, kPivotG);
+  Eigen::Isometry3d moved;
+  ASSERT_TRUE(recentredIntended(*run.cloud, frame, SearchParams(), &moved));
+  // Moved across the approach only (the grid plane of a top grasp is the table's), onto the near can: the camera at
+  // the pregrasp, below the can's top, sees only the half of its side facing it, so the middle of what it sees lies
+  // short of the axis (2r / pi = 2.1 cm for a hollow half-cylinder), but within the can's radius.
+  EXPECT_TRUE(moved.linear().isApprox(intended.linear()));
+  EXPECT_NEAR(moved.translation().z(), intended.translation().z(), 1e-9);
+  const Eigen::Vector3d pivot = moved * kPivotG;
+  EXPECT_LT((pivot.head<2>() - Eigen::Vector2d(0.11, 0.0)).norm(), 0.033) << pivot.transpose();
+  // The second search from there grasps the near can.
+  const SearchRun again = runSearch(scene, moved, SearchMode::kGlobal);
+  ASSERT_FALSE(again.outcome.results.empty());
+  const Eigen::Vector3d grasp = again.outcome.results.front().pose * kPivotG;
+  EXPECT_LT((grasp.head<2>() - Eigen::Vector2d(0.11, 0.0)).norm(), 0.033) << grasp.transpose();
+
+  // A speck nearer than the can (a 6 mm cube: a few points, like stereo mismatches at the fingers' edges) is passed
+  // over; the grid still moves onto the can.
+  Scene speckled = scene;
+  speckled.shapes.push_back(boxOnTable(0.05, 0.0, 0.0, Eigen::Vector3d(0.006, 0.006, 0.006)));
+  const SearchRun speck_run = runSearch(speckled, intended, SearchMode::kGlobal);
+  ASSERT_TRUE(recentredIntended(*speck_run.cloud, frame, SearchParams(), &moved));
+  EXPECT_LT(((moved * kPivotG).head<2>() - Eigen::Vector2d(0.11, 0.0)).norm(), 0.033);
+  // Points well behind the pivot, towards the camera, are not objects (the hand's own speckle hangs there, about
+  // 7 cm behind the pivot of a pregrasp's grasp): a 2 cm cube floating 7-9 cm above the pivot beside it is passed
+  // over too.
+  Scene floating = scene;
+  floating.shapes.push_back(boxOnTable(0.04, 0.0, 0.0, Eigen::Vector3d(0.02, 0.02, 0.02), 0.16));
+  const SearchRun floating_run = runSearch(floating, intended, SearchMode::kGlobal);
+  ASSERT_TRUE(recentredIntended(*floating_run.cloud, frame, SearchParams(), &moved));
+  EXPECT_LT(((moved * kPivotG).head<2>() - Eigen::Vector2d(0.11, 0.0)).norm(), 0.033);
+  SearchParams no_depth_limit;
+  no_depth_limit.recentre_depth = 1.0;  // without the rule, the cube would be the nearest object
+  ASSERT_TRUE(recentredIntended(*floating_run.cloud, frame, no_depth_limit, &moved));
+  EXPECT_LT(((moved * kPivotG).head<2>() - Eigen::Vector2d(0.04, 0.0)).norm(), 0.01);
+  // Nothing to move to: an object within one grid cell of the pivot (the first grid covered it), or no points.
+  Scene near;
+  near.shapes.push_back(cylinderOnTable(0.02, 0.0, 0.066, 0.10));
+  EXPECT_FALSE(recentredIntended(*runSearch(near, intended, SearchMode::kGlobal).cloud, frame, SearchParams(), &moved));
+  Scene empty;
+  EXPECT_FALSE(
+      recentredIntended(*runSearch(empty, intended, SearchMode::kGlobal).cloud, frame, SearchParams(), &moved));
+}
+
 TEST(Search, CancelStopsTheSearch) {
   Scene scene;
   scene.shapes.push_back(cylinderOnTable(0.0, 0.0, 0.066, 0.10));

@@ -6,6 +6,7 @@
 #include <reactive_tactile/fingertip_layout.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 using namespace pr2_sim_bullet;
@@ -182,6 +183,33 @@ TEST(Hand, HoldsACanThroughLiftAndShake) {
   }
   EXPECT_TRUE(left && right) << "both pads should still touch the can";
   EXPECT_NEAR(w.fingerStatus().gap, 0.065, 0.004);
+}
+
+TEST(Hand, HoldsACanGraspedFromTheTopThroughTheLift) {
+  // The pick executive's top grasp of the soup can: Gx down, the pads' palm end 1 cm below the can's top, 20 N,
+  // closed straight (no reactive adjustment), centred and 5 mm off along Gz. (1 cm off, the can's side meets the
+  // fingertips' 11.5 mm edge and the squeeze pushes it out along Gz: the reactive grasp's shift is for that.)
+  const Eigen::Isometry3d down(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+  for (const double offset : {0.0, 0.005}) {
+    SCOPED_TRACE("offset along Gz " + std::to_string(offset));
+    auto world = gripperWorld(kCanScene, Eigen::Translation3d(0.6 - offset, 0.0, 1.15) * down);
+    World& w = *world;
+    w.commandFingers(0.09, 20);
+    runFor(w, 1.0);
+    w.startMove(Eigen::Translation3d(0.6 - offset, 0.0, 0.996) * down, 0.1, true);
+    runMove(w, 5.0);
+    w.commandFingers(0.0, 20);
+    runFor(w, 2.0);
+    const double gap = w.fingerStatus().gap;
+    const Eigen::Vector3d before = w.objectPose("soup_can").translation();
+    w.startMove(Eigen::Translation3d(0.6 - offset, 0.0, 1.096) * down, 0.1, false);
+    runMove(w, 5.0);
+    runFor(w, 1.0);
+    const Eigen::Vector3d after = w.objectPose("soup_can").translation();
+    EXPECT_NEAR(gap, 0.065, 0.004) << "closed on the can";
+    EXPECT_GT(after.z() - before.z(), 0.09) << "the can fell out on the 10 cm lift";
+    EXPECT_NEAR(w.fingerStatus().gap, gap, 0.002);
+  }
 }
 
 TEST(Hand, PushingACanHighTipsItOver) {

@@ -37,7 +37,8 @@ max_close_stall_steps: 3           # steps without progress that end the close (
 
 # --- Adjust (4.3) and firm close ---
 adjust_forward: 0.02               # m along Gx when the deepest pad contact is too near the tip
-adjust_shift: 0.015                # m along Gz when only one outer pad column touches
+adjust_shift: 0.007                # m along Gz when only one outer pad column touches (ours; original 0.015)
+adjust_shift_shrink: 0.5           # shift factor when the contact flips sides (ours; 1 = the original)
 max_adjust_tries: 3
 min_contact_row: 1                 # the deepest pad contact must reach this row (0 tip .. 4 palm)
 firm_close_effort: 50.0            # N (clamped to the goal's max_contact_force)

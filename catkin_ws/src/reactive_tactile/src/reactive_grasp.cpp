@@ -117,6 +117,20 @@ int ReactiveResult::count(GraspEvent event) const {
       std::count_if(log.begin(), log.end(), [&](const GraspLogEntry& e) { return e.event == event; }));
 }
 
+std::string ReactiveResult::logSummary() const {
+  std::ostringstream s;
+  s.precision(3);
+  for (size_t i = 0; i < log.size(); ++i) {
+    const GraspLogEntry& e = log[i];
+    if (i > 0) s << "; ";
+    if (e.grasp_attempt > 0) s << "retry ";
+    s << phaseName(e.phase) << '#' << e.attempt << ' ' << graspEventName(e.event);
+    if (e.value != 0) s << ' ' << e.value;
+    if (!e.detail.empty()) s << ' ' << e.detail;
+  }
+  return s.str();
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -221,6 +235,8 @@ std::string ReactiveParams::validate() const {
       {max_close_stall_steps >= 1, "max_close_stall_steps must be >= 1"},
       {non_negative(adjust_forward), "adjust_forward must be >= 0 m"},
       {non_negative(adjust_shift), "adjust_shift must be >= 0 m"},
+      {std::isfinite(adjust_shift_shrink) && adjust_shift_shrink > 0 && adjust_shift_shrink <= 1,
+       "adjust_shift_shrink must be in (0, 1]"},
       {max_adjust_tries >= 0, "max_adjust_tries must be >= 0"},
       {min_contact_row >= 0 && min_contact_row < kPadRows, "min_contact_row must be in 0..4"},
       {positive(firm_close_effort), "firm_close_effort must be > 0 N"},
@@ -547,6 +563,8 @@ struct ReactiveGrasp::Session {
 
   /// Design notes 4.3, ending with the firm close unless nothing is between the fingers.
   Status adjust(AdjustOutcome* out) {
+    double shift = p.adjust_shift;
+    int last_side = 0;  // side of the previous shift
     for (int tries = 0;; ++tries) {
       setPhase(Phase::kAdjust, tries);
       RETURN_IF_ERROR(fresh());
@@ -578,8 +596,11 @@ struct ReactiveGrasp::Session {
         target += p.adjust_forward * orientation.col(0);
       }
       if (a.shift != 0) {
-        log(GraspEvent::kAdjustShift, a.shift * p.adjust_shift);
-        target += a.shift * p.adjust_shift * orientation.col(2);
+        // The contact flipped sides: the object's centre lies between the last two positions, so bisect.
+        if (last_side != 0 && a.shift != last_side) shift *= p.adjust_shift_shrink;
+        last_side = a.shift;
+        log(GraspEvent::kAdjustShift, a.shift * shift);
+        target += a.shift * shift * orientation.col(2);
       }
       RETURN_IF_ERROR(openAndZero(false));
       Stop stop;
@@ -607,12 +628,18 @@ struct ReactiveGrasp::Session {
       AdjustOutcome adjusted;
       RETURN_IF_ERROR(adjust(&adjusted));
       const ContactAssessment a = assess();
+      // Bad means nothing firmly between both pads, or the contact still at the tip: moving the goal along the
+      // approach can fix those. A contact left on one outer column (an offset across the approach) it cannot fix,
+      // and on a top grasp the deeper retry pushes the object with the palm: keep that grasp (ours; the original
+      // retried on any off-centre contact).
       const bool good =
-          adjusted != AdjustOutcome::kEmpty && holds(motion.gripperGap()) && a.left_pad && a.right_pad && a.centred();
+          adjusted != AdjustOutcome::kEmpty && holds(motion.gripperGap()) && a.left_pad && a.right_pad && !a.forward;
       if (good || grasp_attempt + 1 >= p.grasp_tries) return {};
       // Still bad after the firm close: the object is probably further along the approach than expected.
       const double forward = side_grasp ? p.side_grasp_forward : p.top_grasp_forward;
-      log(GraspEvent::kGoalMovedForward, forward);
+      log(GraspEvent::kGoalMovedForward, forward,
+          "after gap " + num(motion.gripperGap()) + (a.left_pad ? ", left pad" : "") +
+              (a.right_pad ? ", right pad" : "") + (a.forward ? ", contact at the tip" : ""));
       target = poseAt(handPosition() + forward * dir);
       RETURN_IF_ERROR(openAndZero(true));
     }

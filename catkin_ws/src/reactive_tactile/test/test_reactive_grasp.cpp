@@ -342,12 +342,7 @@ std::vector<std::string> details(const ReactiveResult& r, GraspEvent event) {
 }
 
 std::string dump(const ReactiveResult& r) {
-  std::string s = std::string(errorCodeName(r.error_code)) + ": " + r.error_message + "\n";
-  for (const auto& e : r.log) {
-    s += "  [" + std::to_string(e.grasp_attempt) + "/" + phaseName(e.phase) + " " + std::to_string(e.attempt) + "] " +
-         graspEventName(e.event) + " " + std::to_string(e.value) + " " + e.detail + "\n";
-  }
-  return s;
+  return std::string(errorCodeName(r.error_code)) + ": " + r.error_message + "\n  " + r.logSummary();
 }
 
 Box box(double x0, double y0, double z0, double x1, double y1, double z1) { return {{x0, y0, z0}, {x1, y1, z1}}; }
@@ -383,7 +378,8 @@ TEST(ReactiveParams, DefaultsAreTheOriginalsAndValid) {
   EXPECT_DOUBLE_EQ(p.goal_tolerance, 0.01);
   EXPECT_DOUBLE_EQ(p.close_step / p.close_step_period, 0.001 / 0.05);
   EXPECT_DOUBLE_EQ(p.adjust_forward, 0.02);
-  EXPECT_DOUBLE_EQ(p.adjust_shift, 0.015);
+  EXPECT_DOUBLE_EQ(p.adjust_shift, 0.007);  // ours (the original's 0.015 overshoots a can's contact line)
+  EXPECT_DOUBLE_EQ(p.adjust_shift_shrink, 0.5);
   EXPECT_EQ(p.max_adjust_tries, 3);
   EXPECT_DOUBLE_EQ(p.side_grasp_forward, 0.06);
   EXPECT_DOUBLE_EQ(p.top_grasp_forward, 0.03);
@@ -406,6 +402,7 @@ TEST(ReactiveParams, ValidateNamesTheBadValue) {
       {[](ReactiveParams& p) { p.close_effort = -1; }, "close_effort"},
       {[](ReactiveParams& p) { p.max_close_stall_steps = 0; }, "max_close_stall_steps"},
       {[](ReactiveParams& p) { p.min_contact_row = 5; }, "min_contact_row"},
+      {[](ReactiveParams& p) { p.adjust_shift_shrink = 0; }, "adjust_shift_shrink"},
       {[](ReactiveParams& p) { p.firm_close_effort = 0; }, "firm_close_effort"},
       {[](ReactiveParams& p) { p.grasp_tries = 0; }, "grasp_tries"},
       {[](ReactiveParams& p) { p.min_object_gap = 0.1; }, "max_gap"},
@@ -482,6 +479,10 @@ TEST(ReactiveGraspRun, StraightApproachSucceeds) {
   EXPECT_EQ(r.count(GraspEvent::kContactsCentred), 1);
   EXPECT_EQ(r.count(GraspEvent::kFirmClose), 1);
   EXPECT_EQ(r.count(GraspEvent::kGoalMovedForward), 0);
+  // The one-line log the server prints: every step in order, with its phase and value.
+  const std::string summary = r.logSummary();
+  EXPECT_EQ(summary.find("approach#0 pregrasp 0.1; approach#0 goal reached; close#0 "), 0u) << summary;
+  EXPECT_NE(summary.find("; firm close#0 firm close 20; verdict#0 verdict "), std::string::npos) << summary;
   // Pregrasp 0.1 back along Gx, then guarded steps of at most 5 mm to the goal.
   ASSERT_FALSE(w.moves.empty());
   EXPECT_LT((w.moves[0].target - Eigen::Vector3d(-0.1, 0, 0)).norm(), 1e-9);
@@ -666,32 +667,63 @@ TEST(ReactiveGraspAdjust, OneOuterColumnShiftsAlongGz) {
     const ReactiveGoal goal = makeGoal(w.goal(), false);
     const ReactiveResult r = runGrasp(w, goal).result;
     ASSERT_TRUE(r.success) << dump(r);
-    EXPECT_EQ(values(r, GraspEvent::kAdjustShift), std::vector<double>{sign * 0.015});
+    EXPECT_EQ(values(r, GraspEvent::kAdjustShift), std::vector<double>{sign * 0.007});
     EXPECT_EQ(r.count(GraspEvent::kAdjustForward), 0);
     // Gz is +Wy for this pose.
-    EXPECT_LT((r.final_pose.translation() - goal.grasp_pose.translation() - Eigen::Vector3d(0, sign * 0.015, 0)).norm(),
+    EXPECT_LT((r.final_pose.translation() - goal.grasp_pose.translation() - Eigen::Vector3d(0, sign * 0.007, 0)).norm(),
               1e-6);
   }
 }
 
-TEST(ReactiveGraspAdjust, TriesExhaustedMoveTheGoalForwardAndRetryOnce) {
+TEST(ReactiveGraspAdjust, ContactFlippingSidesHalvesTheShift) {
   FakeWorld w(sidePose());
-  // A plate 5 mm thick in z: whichever way the hand shifts, only one outer column touches, so the adjustments
-  // oscillate until they run out.
+  // A plate 5 mm thick in z, on the +Gz outer column: the first shift carries it onto the -Gz one, the halved
+  // shift back brings it onto the centre column.
   w.objects = {box(0.15, -0.02, 0.003, 0.3, 0.02, 0.008)};
-  const ReactiveResult r = runGrasp(w, makeGoal(w.goal(), true)).result;
-  EXPECT_EQ(r.grasp_attempts, 2) << dump(r);
-  EXPECT_EQ(values(r, GraspEvent::kAdjustShift, 0), (std::vector<double>{0.015, -0.015, 0.015}));
-  EXPECT_EQ(values(r, GraspEvent::kAdjustTriesExhausted, 0).size(), 1u);
-  EXPECT_EQ(values(r, GraspEvent::kAdjustTriesExhausted, 1).size(), 1u);
-  EXPECT_EQ(values(r, GraspEvent::kFirmClose).size(), 2u);
-  EXPECT_EQ(values(r, GraspEvent::kGoalMovedForward), std::vector<double>{0.06});
-  // The retry approached the goal 0.06 further on, until the palm met the plate's front.
-  EXPECT_EQ(values(r, GraspEvent::kObstacleStop, 1).size(), 1u);
-  EXPECT_NEAR(w.toGoal(r.final_pose.translation()).x(), 0.012, 1e-4);
+  ReactiveParams p;
+  p.adjust_shift = 0.015;  // the original's shift, which overshoots the plate
+  const ReactiveResult r = runGrasp(w, makeGoal(w.goal(), true), p).result;
+  ASSERT_TRUE(r.success) << dump(r);
+  EXPECT_EQ(values(r, GraspEvent::kAdjustShift), (std::vector<double>{0.015, -0.0075}));
+  EXPECT_EQ(r.count(GraspEvent::kContactsCentred), 1);
+  EXPECT_EQ(r.count(GraspEvent::kGoalMovedForward), 0);
+  EXPECT_EQ(r.grasp_attempts, 1);
+  EXPECT_NEAR(w.toGoal(r.final_pose.translation()).z(), 0.0075, 1e-6);
+  EXPECT_EQ(r.error_message.find("off-centre"), std::string::npos) << r.error_message;
+}
+
+TEST(ReactiveGraspAdjust, OffCentreAfterTheTriesKeepsTheGraspWithoutMovingForward) {
+  FakeWorld w(sidePose());
+  // The original's fixed 15 mm shift (shrink 1): whichever way the hand shifts, only one outer column touches the
+  // plate, so the adjustments oscillate until they run out. Moving along the approach cannot fix an offset across
+  // it, so the firm close stands.
+  w.objects = {box(0.15, -0.02, 0.003, 0.3, 0.02, 0.008)};
+  ReactiveParams p;
+  p.adjust_shift = 0.015;
+  p.adjust_shift_shrink = 1.0;
+  const ReactiveResult r = runGrasp(w, makeGoal(w.goal(), true), p).result;
+  EXPECT_EQ(r.grasp_attempts, 1) << dump(r);
+  EXPECT_EQ(values(r, GraspEvent::kAdjustShift), (std::vector<double>{0.015, -0.015, 0.015}));
+  EXPECT_EQ(r.count(GraspEvent::kAdjustTriesExhausted), 1);
+  EXPECT_EQ(r.count(GraspEvent::kFirmClose), 1);
+  EXPECT_EQ(r.count(GraspEvent::kGoalMovedForward), 0);
   // Both pads hold it, so it is a grasp, but the result says the contacts are off-centre.
   EXPECT_TRUE(r.success);
   EXPECT_NE(r.error_message.find("off-centre"), std::string::npos) << r.error_message;
+}
+
+TEST(ReactiveGraspAdjust, TipContactAfterTheTriesMovesTheGoalForwardAndRetriesOnce) {
+  FakeWorld w(sidePose());
+  w.objects = {box(0.178, -0.02, -0.05, 0.3, 0.02, 0.05)};  // only the tip-most pad row reaches it at the goal
+  ReactiveParams p;
+  p.adjust_forward = 0.0;  // the adjustments cannot go deeper, so only the retry can
+  const ReactiveResult r = runGrasp(w, makeGoal(w.goal(), true), p).result;
+  ASSERT_TRUE(r.success) << dump(r);
+  EXPECT_EQ(r.grasp_attempts, 2);
+  EXPECT_EQ(values(r, GraspEvent::kAdjustTriesExhausted, 0).size(), 1u);
+  EXPECT_EQ(values(r, GraspEvent::kGoalMovedForward), std::vector<double>{0.06});
+  EXPECT_EQ(values(r, GraspEvent::kContactsCentred, 1).size(), 1u);
+  EXPECT_GT(w.toGoal(r.final_pose.translation()).x(), 0.02) << "the retry grasped deeper";
 }
 
 TEST(ReactiveGraspAdjust, NothingAtTheGoalMovesTheGoalForward) {

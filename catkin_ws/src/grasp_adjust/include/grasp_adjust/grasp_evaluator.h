@@ -67,6 +67,7 @@ class PoseFrame {
   Eigen::Isometry3d pose(const PoseOffset& s) const;
   const Eigen::Isometry3d& intended() const { return intended_; }
   const Eigen::Vector3d& pivotWorld() const { return pivot_w_; }
+  const Eigen::Vector3d& pivotG() const { return pivot_g_; }
 
  private:
   Eigen::Isometry3d intended_;

@@ -36,6 +36,15 @@ struct SearchParams {
   /// Results closer than this (m and rad) to a better one are dropped as duplicates.
   double duplicate_translation = 0.002;
   double duplicate_yaw = 0.02;
+  /// Ours: a global search that finds nothing viable may run once more on a grid centred on the object nearest the
+  /// intended pivot (recentredIntended). The paper's 5 x 5 grid of 3 cm cells reaches 6 cm along each axis, so an
+  /// object 10 cm off a fixed pregrasp sits at the grid's rim, where every start pose collides with it.
+  bool recentre = true;
+  /// m across the approach: radius of the mean shift that climbs from the point nearest the pivot to the middle of
+  /// its object.
+  double recentre_radius = 0.05;
+  /// m: points farther than this behind the pivot along the approach (towards the camera) are not taken for objects.
+  double recentre_depth = 0.05;
 };
 
 /// One result pose.
@@ -72,6 +81,17 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> gridAxes(const Eigen::Isometry3d& in
 
 /// Start poses of a search, as offsets from the intended pose.
 std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, const SearchParams& params);
+
+/**
+ * @brief Where a failed global search may try again (SearchParams::recentre): the intended pose moved across the
+ * approach, in the plane of the global grid, to the middle of the object nearest the pivot: a mean shift of radius
+ * recentre_radius (in that plane) from the nearest point; a window left with fewer than min_space_points points is
+ * speckle and the next nearest point seeds again. Points more than recentre_depth behind the pivot along the
+ * approach are left out. Nothing (false) when no object is found or its middle lies within
+ * one grid cell of the pivot: the first grid already covered it.
+ */
+bool recentredIntended(const PreparedCloud& cloud, const PoseFrame& frame, const SearchParams& params,
+                       Eigen::Isometry3d* moved);
 
 /// Validates parameters; empty if fine, otherwise the first problem.
 std::string validate(const SearchParams& params);

@@ -82,6 +82,9 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
   s.rotation_step = c.rotation_step;
   s.min_space_points = static_cast<unsigned>(c.min_space_points);
   s.max_collision_points = static_cast<unsigned>(c.max_collision_points);
+  s.recentre = c.recentre;
+  s.recentre_radius = c.recentre_radius;
+  s.recentre_depth = c.recentre_depth;
   const std::string problem = validate(s);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!problem.empty()) {
@@ -210,11 +213,39 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
   job.evaluator = std::make_unique<GraspEvaluator>(model_, prepared, frame, eval_params);
   job.outcome = search(*job.evaluator, mode, search_params, progress);
   if (job.outcome.cancelled) return fail(AdjustGraspResult::PREEMPTED, "preempted");
-  if (job.outcome.results.empty() || (mode != SearchMode::kSinglePose && !job.outcome.results.front().viable)) {
+  const auto viable = [&mode](const SearchOutcome& o) {
+    return !o.results.empty() && (mode == SearchMode::kSinglePose || o.results.front().viable);
+  };
+  std::string recentred;
+  Eigen::Isometry3d moved;
+  if (!viable(job.outcome) && mode == SearchMode::kGlobal && search_params.recentre &&
+      recentredIntended(*prepared, frame, search_params, &moved)) {
+    // Once more on a grid centred on the nearest object; its own crop, so the search stays exact there.
+    const PoseFrame moved_frame(moved, frame.pivotG());
+    const double shift = (moved.translation() - frame.intended().translation()).norm();
+    const PreparedCloud::Ptr again =
+        prepareCloud(sensor_cloud, world_from_sensor.cast<float>(), prepare_params, has_table, table_height,
+                     searchRegion(mode, moved_frame, model_, search_params));
+    auto evaluator = std::make_unique<GraspEvaluator>(model_, again, moved_frame, eval_params);
+    SearchOutcome second = search(*evaluator, mode, search_params, progress);
+    if (second.cancelled) return fail(AdjustGraspResult::PREEMPTED, "preempted");
+    recentred = "; the grid re-centred " + std::to_string(static_cast<int>(std::lround(shift * 1000))) +
+                " mm away on the nearest object found nothing either";
+    if (viable(second)) {
+      ROS_INFO("grasp_adjust: no viable grasp on the first grid; re-centred %.0f mm away on the nearest object",
+               shift * 1e3);
+      second.evaluations += job.outcome.evaluations;
+      job.outcome = std::move(second);
+      job.evaluator = std::move(evaluator);
+      return job;
+    }
+  }
+  if (!viable(job.outcome)) {
     return fail(AdjustGraspResult::NO_VIABLE_GRASP,
                 "no viable grasp: " + std::to_string(job.outcome.candidates_touching) + " of " +
-                    std::to_string(job.outcome.candidates) +
-                    " start poses touch the cloud, and no descent ended with points in the hand and no collision");
+                    std::to_string(job.outcome.candidates) + " start poses touch the cloud (" +
+                    std::to_string(prepared->size()) +
+                    " points within reach), and no descent ended with points in the hand and no collision" + recentred);
   }
   return job;
 }

@@ -130,9 +130,15 @@ struct ReactiveParams {
 
   // Adjust (design notes 4.3).
   double adjust_forward = 0.02;  ///< m along Gx when the deepest pad contact is too near the tip
-  double adjust_shift = 0.015;   ///< m along +-Gz when only one outer pad column touches
-  int max_adjust_tries = 3;      ///< adjustments before closing firmly anyway
-  int min_contact_row = 1;       ///< the deepest pad contact must reach this row (0 tip .. 4 palm)
+  /// m along +-Gz when only one outer pad column touches. Ours: about one column pitch (5.6 mm); the original's
+  /// 15 mm carries a can's contact line, which is narrower than a column, from one outer column past the other, up to
+  /// the fingertip's edge, where the squeeze pushes the can out.
+  double adjust_shift = 0.007;
+  /// Shift factor each time the contact flips to the other outer column (ours; 1 = the original's fixed shift).
+  /// On a cylinder the contact line is narrower than a column pitch, so a fixed 15 mm shift oscillates around it.
+  double adjust_shift_shrink = 0.5;
+  int max_adjust_tries = 3;  ///< adjustments before closing firmly anyway
+  int min_contact_row = 1;   ///< the deepest pad contact must reach this row (0 tip .. 4 palm)
 
   // Firm close and retry.
   double firm_close_effort = 50.0;   ///< N, squeeze of the firm close (original close force), <= goal force
@@ -248,6 +254,9 @@ struct ReactiveResult {
   std::vector<GraspLogEntry> log;
   /// Number of log entries of @p event (convenience for tests and diagnostics).
   int count(GraspEvent event) const;
+  /// The log on one line ("approach#0 finger contact 0.031 left; ..."), for the server's log output: the steps
+  /// that led to a failed grasp are what a user needs to see to tell a bad plan from a slipping object.
+  std::string logSummary() const;
 };
 
 /// What the pad contacts call for (design notes 4.3).

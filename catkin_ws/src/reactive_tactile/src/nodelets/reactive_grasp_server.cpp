@@ -53,6 +53,7 @@ ReactiveParams loadReactiveParams(const ros::NodeHandle& pnh) {
       {"close_effort", &p.close_effort},
       {"adjust_forward", &p.adjust_forward},
       {"adjust_shift", &p.adjust_shift},
+      {"adjust_shift_shrink", &p.adjust_shift_shrink},
       {"firm_close_effort", &p.firm_close_effort},
       {"firm_close_settle", &p.firm_close_settle},
       {"side_grasp_forward", &p.side_grasp_forward},
@@ -228,6 +229,7 @@ void ReactiveGraspServer::execute(const ReactiveGraspGoalConstPtr& goal) {
   result.l_touching_cells = r.l_touching_cells;
   result.r_touching_cells = r.r_touching_cells;
   const std::string text = std::string(errorCodeName(r.error_code)) + ": " + r.error_message;
+  ROS_INFO("reactive_grasp: steps: %s", r.logSummary().c_str());
   if (r.success) {
     ROS_INFO("reactive_grasp: %s (%d attempt(s))", text.c_str(), r.grasp_attempts);
     server_->setSucceeded(result, text);
