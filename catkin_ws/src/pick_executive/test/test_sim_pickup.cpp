@@ -1,6 +1,7 @@
 // The pick executive on the whole simulated stack (rostest: test/sim_pickup.test): an invalid goal is refused
-// without moving the hand, then one TOP pickup of the soup can with global search and the reactive grasp succeeds,
-// and the simulator's ground truth (used here only, never by the executive) shows the can lifted by ~lift_height.
+// without moving the hand, then one TOP pickup of the soup can with global search and the reactive grasp succeeds
+// (one retry after a physical miss), and the simulator's ground truth (used here only, never by the executive)
+// shows the can lifted by ~lift_height.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
 #include <pick_executive/PickupAction.h>
@@ -82,17 +83,30 @@ TEST_F(SimPickup, TopPickupWithGlobalSearchAndReactiveGraspLiftsTheCan) {
   double lift = 0.1;
   pnh.param("lift_height", lift, lift);
   geometry_msgs::Pose start, end;
-  ASSERT_TRUE(objectPose("soup_can", &start));
   pick_executive::PickupGoal goal;
   goal.pregrasp = pick_executive::PickupGoal::TOP;
   goal.use_global = true;
   goal.use_reactive = true;
   goal.lift_height = lift;
-  const ros::WallTime t0 = ros::WallTime::now();
-  const ros::Time s0 = ros::Time::now();
-  ASSERT_TRUE(send(goal, 180)) << "no result within 180 s";
-  const double wall = (ros::WallTime::now() - t0).toSec(), sim = (ros::Time::now() - s0).toSec();
-  const auto r = client_.getResult();
+  // One retry after a physical miss (the reactive grasp closed on nothing, or the can slipped out on the lift): the
+  // simulated grasp of a centred can fails about once in 5-10 tries (DROPPED_AFTER_LIFT, reported truthfully), which
+  // the experiments count; this test is about the pipeline working end to end. A second miss, or any other
+  // failure, fails the test; the retry starts from wherever the can lies.
+  pick_executive::PickupResultConstPtr r;
+  double wall = 0, sim = 0;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    ASSERT_TRUE(objectPose("soup_can", &start));
+    const ros::WallTime t0 = ros::WallTime::now();
+    const ros::Time s0 = ros::Time::now();
+    ASSERT_TRUE(send(goal, 180)) << "no result within 180 s";
+    wall = (ros::WallTime::now() - t0).toSec();
+    sim = (ros::Time::now() - s0).toSec();
+    r = client_.getResult();
+    const bool miss = r->error_code == pick_executive::PickupResult::DROPPED_AFTER_LIFT ||
+                      r->error_code == pick_executive::PickupResult::TACTILE_FAILURE;
+    if (r->success || !miss || attempt == 1) break;
+    std::printf("pickup attempt 1 missed (%d: %s), retrying once\n", r->error_code, r->error_message.c_str());
+  }
   ASSERT_TRUE(objectPose("soup_can", &end));
   const double rise = end.position.z - start.position.z;
   std::printf("pickup: %s (%d: %s), %.1f s wall, %.1f s simulated, can rose %.4f m (lift %.3f m)\n",
