@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace grasp_adjust {
 
@@ -56,8 +57,12 @@ bool recentredIntended(const PreparedCloud& cloud, const PoseFrame& frame, const
   const float depth = static_cast<float>(params.recentre_depth);
   std::vector<Eigen::Vector2f> q;  // points in the grid plane, relative to the pivot
   q.reserve(cloud.size());
+  // And only what rises recentre_height above the table is an object: the table's own stereo noise, seen at a
+  // grazing angle near its edge, lies within a centimetre of it.
+  const float low = cloud.hasTable() ? static_cast<float>(cloud.tableHeight() + params.recentre_height)
+                                     : -std::numeric_limits<float>::infinity();
   for (const Eigen::Vector3f& p : cloud.points()) {
-    if ((p - pivot).dot(approach) < -depth) continue;
+    if ((p - pivot).dot(approach) < -depth || p.z() < low) continue;
     q.emplace_back((p - pivot).dot(a1), (p - pivot).dot(a2));
   }
   std::vector<uint32_t> order(q.size());
@@ -115,6 +120,7 @@ std::string validate(const SearchParams& p) {
   if (p.deep_candidates < 1) return "deep_candidates must be at least 1";
   if (!(p.recentre_radius > 0 && p.recentre_radius < 1)) return "recentre_radius must be in (0, 1) m";
   if (!(p.recentre_depth > 0)) return "recentre_depth must be > 0 m";
+  if (!(p.recentre_height >= 0)) return "recentre_height must be >= 0 m";
   return {};
 }
 

@@ -45,6 +45,8 @@ struct SearchParams {
   double recentre_radius = 0.05;
   /// m: points farther than this behind the pivot along the approach (towards the camera) are not taken for objects.
   double recentre_depth = 0.05;
+  /// m: only points this far above the table (when the cloud has one) are taken for objects.
+  double recentre_height = 0.02;
 };
 
 /// One result pose.
@@ -87,8 +89,8 @@ std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, cons
  * approach, in the plane of the global grid, to the middle of the object nearest the pivot: a mean shift of radius
  * recentre_radius (in that plane) from the nearest point; a window left with fewer than min_space_points points is
  * speckle and the next nearest point seeds again. Points more than recentre_depth behind the pivot along the
- * approach are left out. Nothing (false) when no object is found or its middle lies within
- * one grid cell of the pivot: the first grid already covered it.
+ * approach, and points less than recentre_height above the table, are left out. Nothing (false) when no object is found
+ * or its middle lies within one grid cell of the pivot: the first grid already covered it.
  */
 bool recentredIntended(const PreparedCloud& cloud, const PoseFrame& frame, const SearchParams& params,
                        Eigen::Isometry3d* moved);

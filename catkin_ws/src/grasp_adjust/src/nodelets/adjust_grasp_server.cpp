@@ -85,6 +85,7 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
   s.recentre = c.recentre;
   s.recentre_radius = c.recentre_radius;
   s.recentre_depth = c.recentre_depth;
+  s.recentre_height = c.recentre_height;
   const std::string problem = validate(s);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!problem.empty()) {
