@@ -55,12 +55,12 @@ bool recentredIntended(const PreparedCloud& cloud, const PoseFrame& frame, const
   // objects to grasp are not, but the stereo mismatches at the edges of the hand's own fingers are.
   const Eigen::Vector3f approach = frame.intended().linear().col(0).cast<float>();
   const float depth = static_cast<float>(params.recentre_depth);
-  std::vector<Eigen::Vector2f> q;  // points in the grid plane, relative to the pivot
-  q.reserve(cloud.size());
   // And only what rises recentre_height above the table is an object: the table's own stereo noise, seen at a
   // grazing angle near its edge, lies within a centimetre of it.
   const float low = cloud.hasTable() ? static_cast<float>(cloud.tableHeight() + params.recentre_height)
                                      : -std::numeric_limits<float>::infinity();
+  std::vector<Eigen::Vector2f> q;  // points in the grid plane, relative to the pivot
+  q.reserve(cloud.size());
   for (const Eigen::Vector3f& p : cloud.points()) {
     if ((p - pivot).dot(approach) < -depth || p.z() < low) continue;
     q.emplace_back((p - pivot).dot(a1), (p - pivot).dot(a2));

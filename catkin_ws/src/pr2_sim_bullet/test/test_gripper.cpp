@@ -6,7 +6,6 @@
 #include <reactive_tactile/fingertip_layout.h>
 
 #include <cmath>
-#include <cstdio>
 #include <memory>
 
 using namespace pr2_sim_bullet;
