@@ -101,7 +101,7 @@ bool recentredIntended(const PreparedCloud& cloud, const PoseFrame& frame, const
       rejected[*seed] = true;
       continue;
     }
-    if (centre.norm() < params.grid_cell) return false;
+    if (centre.norm() < params.grid_cell || centre.norm() > params.recentre_max_shift) return false;
     *moved = Eigen::Translation3d(static_cast<double>(centre.x()) * axes.first +
                                   static_cast<double>(centre.y()) * axes.second) *
              frame.intended();
@@ -121,6 +121,7 @@ std::string validate(const SearchParams& p) {
   if (!(p.recentre_radius > 0 && p.recentre_radius < 1)) return "recentre_radius must be in (0, 1) m";
   if (!(p.recentre_depth > 0)) return "recentre_depth must be > 0 m";
   if (!(p.recentre_height >= 0)) return "recentre_height must be >= 0 m";
+  if (!(p.recentre_max_shift > 0)) return "recentre_max_shift must be > 0 m";
   return {};
 }
 

@@ -227,6 +227,10 @@ TEST(Search, RecentringMovesTheGridOntoTheNearestObject) {
   Scene empty;
   EXPECT_FALSE(
       recentredIntended(*runSearch(empty, intended, SearchMode::kGlobal).cloud, frame, SearchParams(), &moved));
+  // Nor an object farther than recentre_max_shift (default 20 cm; here 8 cm, short of the near can's 11 cm).
+  SearchParams short_reach;
+  short_reach.recentre_max_shift = 0.08;
+  EXPECT_FALSE(recentredIntended(*run.cloud, frame, short_reach, &moved));
 }
 
 TEST(Search, CancelStopsTheSearch) {

@@ -23,6 +23,9 @@ max_gap: 0.09                    # widest opening
 min_opening: 0.02                # narrowest approach opening sent to the grasp
 opening_margin: 0.0              # added to grasp_adjust's suggested opening (which already has its own margin)
 max_lift: 0.3                    # largest lift_height accepted
+regrasps: 1                      # after a physical miss (the grasp closed on nothing, or the object slipped out on
+                                 # the lift) look and grasp again, this many times, from the missed grasp's pregrasp
+                                 # (0-3; ours: the paper's pickup has one try; results count the GRASP phases)
 
 # --- Verdict ---
 finger_joints: [r_gripper_l_finger_joint, r_gripper_r_finger_joint]  # gap = sum of these joint_states positions

@@ -271,12 +271,14 @@ class ClutterSummaryTest(unittest.TestCase):
         final = truth(a="IN_BIN", b="IN_BIN", c="ELSEWHERE", d="ON_TABLE", gone="ELSEWHERE")
         attempts = [attempt(True), attempt(False, "TACTILE_FAILURE"), attempt(True), attempt(True),
                     attempt(False, "NOTHING_SEEN", grasp=False)]
+        attempts[2]["phase_names"] = attempts[2]["phase_names"] * 2  # a regrasp after a miss: two GRASP phases
         s = ex.clutter_scene_summary(initial, final, attempts, "CLEARED", has_location=True)
         self.assertEqual(s["present"], 4)  # 'gone' was never on the table
         self.assertEqual((s["removed"], s["elsewhere"], s["left"]), (2, 1, 1))
         self.assertEqual(s["attempts"], 4)  # the closing look is not an attempt...
         self.assertEqual(s["successes"], 3)
         self.assertEqual(s["grasp_attempts"], 4)
+        self.assertEqual(s["grasps"], 5)
         self.assertAlmostEqual(s["grasp_success_rate"], 0.75)
         self.assertAlmostEqual(s["removal_rate"], 0.5)
         # ...but with d still on the table it is the out-of-view failure

@@ -1,7 +1,7 @@
 // The pick executive on the whole simulated stack (rostest: test/sim_pickup.test): an invalid goal is refused
 // without moving the hand, then one TOP pickup of the soup can with global search and the reactive grasp succeeds
-// (one retry after a physical miss), and the simulator's ground truth (used here only, never by the executive)
-// shows the can lifted by ~lift_height.
+// (the executive's own regrasp after a physical miss allowed), and the simulator's ground truth (used here only, never
+// by the executive) shows the can lifted by ~lift_height.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
 #include <pick_executive/PickupAction.h>
@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -88,25 +89,16 @@ TEST_F(SimPickup, TopPickupWithGlobalSearchAndReactiveGraspLiftsTheCan) {
   goal.use_global = true;
   goal.use_reactive = true;
   goal.lift_height = lift;
-  // One retry after a physical miss (the reactive grasp closed on nothing, or the can slipped out on the lift): the
-  // simulated grasp of a centred can fails about once in 5-10 tries (DROPPED_AFTER_LIFT, reported truthfully), which
-  // the experiments count; this test is about the pipeline working end to end. A second miss, or any other
-  // failure, fails the test; the retry starts from wherever the can lies.
-  pick_executive::PickupResultConstPtr r;
-  double wall = 0, sim = 0;
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    ASSERT_TRUE(objectPose("soup_can", &start));
-    const ros::WallTime t0 = ros::WallTime::now();
-    const ros::Time s0 = ros::Time::now();
-    ASSERT_TRUE(send(goal, 180)) << "no result within 180 s";
-    wall = (ros::WallTime::now() - t0).toSec();
-    sim = (ros::Time::now() - s0).toSec();
-    r = client_.getResult();
-    const bool miss = r->error_code == pick_executive::PickupResult::DROPPED_AFTER_LIFT ||
-                      r->error_code == pick_executive::PickupResult::TACTILE_FAILURE;
-    if (r->success || !miss || attempt == 1) break;
-    std::printf("pickup attempt 1 missed (%d: %s), retrying once\n", r->error_code, r->error_message.c_str());
-  }
+  // One goal. The simulated grasp of a centred can misses about once in 5-10 tries (closes on nothing, or the can
+  // slips out on the lift); the executive then looks and grasps once more itself (~regrasps 1), which is checked
+  // below from the phases.
+  ASSERT_TRUE(objectPose("soup_can", &start));
+  const ros::WallTime t0 = ros::WallTime::now();
+  const ros::Time s0 = ros::Time::now();
+  ASSERT_TRUE(send(goal, 300)) << "no result within 300 s";
+  const double wall = (ros::WallTime::now() - t0).toSec();
+  const double sim = (ros::Time::now() - s0).toSec();
+  const pick_executive::PickupResultConstPtr r = client_.getResult();
   ASSERT_TRUE(objectPose("soup_can", &end));
   const double rise = end.position.z - start.position.z;
   std::printf("pickup: %s (%d: %s), %.1f s wall, %.1f s simulated, can rose %.4f m (lift %.3f m)\n",
@@ -117,11 +109,20 @@ TEST_F(SimPickup, TopPickupWithGlobalSearchAndReactiveGraspLiftsTheCan) {
   EXPECT_EQ(r->error_code, pick_executive::PickupResult::SUCCESS) << r->error_message;
   EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_NEAR(rise, lift, 0.2 * lift) << "ground truth: the can did not rise with the hand";
-  // Every phase of the global pipeline ran once, in order (SENSE twice), each timed.
+  // Every phase of the global pipeline ran once, in order (SENSE twice), each timed; after a miss (the first pass
+  // ending at GRASP or VERDICT) the whole pipeline once more from the missed grasp's pregrasp.
   const std::vector<std::string> expected{
       "MOVE_TO_PREGRASP", "SENSE", "GLOBAL_SEARCH", "MOVE_TO_NEW_PREGRASP", "SENSE", "LOCAL_SEARCH", "GRASP", "LIFT",
       "VERDICT"};
-  EXPECT_EQ(r->phase_names, expected);
+  ASSERT_GE(r->phase_names.size(), expected.size());
+  const size_t first = r->phase_names.size() - expected.size();
+  EXPECT_EQ(std::vector<std::string>(r->phase_names.begin() + first, r->phase_names.end()), expected);
+  if (first > 0) {
+    std::printf("  (regrasp after a miss in the first pass)\n");
+    EXPECT_TRUE(first == 7 || first == 9) << "the first pass may end only at GRASP or VERDICT";
+    EXPECT_EQ(std::vector<std::string>(r->phase_names.begin(), r->phase_names.begin() + first),
+              std::vector<std::string>(expected.begin(), expected.begin() + first));
+  }
   ASSERT_EQ(r->phase_times.size(), r->phase_names.size());
   for (double t : r->phase_times) EXPECT_GE(t, 0.0);
   EXPECT_EQ(r->chosen_grasp.header.frame_id, "base_footprint");

@@ -47,6 +47,10 @@ struct SearchParams {
   double recentre_depth = 0.05;
   /// m: only points this far above the table (when the cloud has one) are taken for objects.
   double recentre_height = 0.02;
+  /// m: an object whose middle lies farther than this from the pivot (across the approach) is not re-centred on: it
+  /// is another pregrasp's object, and at the rim of the gripper camera's view (about 30 cm from a top pregrasp's
+  /// pivot) stereo gives phantoms that a closer look does not confirm. 0.2 m covers the basin experiment's grid.
+  double recentre_max_shift = 0.2;
 };
 
 /// One result pose.
@@ -89,8 +93,9 @@ std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, cons
  * approach, in the plane of the global grid, to the middle of the object nearest the pivot: a mean shift of radius
  * recentre_radius (in that plane) from the nearest point; a window left with fewer than min_space_points points is
  * speckle and the next nearest point seeds again. Points more than recentre_depth behind the pivot along the
- * approach, and points less than recentre_height above the table, are left out. Nothing (false) when no object is found
- * or its middle lies within one grid cell of the pivot: the first grid already covered it.
+ * approach, and points less than recentre_height above the table, are left out. Nothing (false) when no object is
+ * found, its middle lies within one grid cell of the pivot (the first grid already covered it), or farther than
+ * recentre_max_shift from it.
  */
 bool recentredIntended(const PreparedCloud& cloud, const PoseFrame& frame, const SearchParams& params,
                        Eigen::Isometry3d* moved);

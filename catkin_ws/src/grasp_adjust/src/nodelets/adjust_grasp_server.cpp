@@ -86,6 +86,7 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
   s.recentre_radius = c.recentre_radius;
   s.recentre_depth = c.recentre_depth;
   s.recentre_height = c.recentre_height;
+  s.recentre_max_shift = c.recentre_max_shift;
   const std::string problem = validate(s);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!problem.empty()) {

@@ -121,6 +121,11 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("clear_lift", clear_lift_, clear_lift_);
   pnh_.param("max_consecutive_failures", max_consecutive_failures_, max_consecutive_failures_);
   pnh_.param("max_attempts", max_attempts_, max_attempts_);
+  pnh_.param("regrasps", regrasps_, regrasps_);
+  if (regrasps_ < 0 || regrasps_ > 3) {
+    ROS_ERROR("pick_executive: ~regrasps must be 0-3, not %d; using 1", regrasps_);
+    regrasps_ = 1;
+  }
   if (!(transfer_speed_ > 0) || !std::isfinite(carry_height_) || !(clear_lift_ > 0) || max_consecutive_failures_ < 1 ||
       max_attempts_ < 1) {
     ROS_ERROR(
@@ -718,11 +723,28 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
   if (!s.ok()) return s;
   s = ensureClients(goal.use_reactive);
   if (!s.ok()) return s;
+  for (int regrasp = 0;; ++regrasp) {
+    s = attempt(goal, pregrasp, lift, result);
+    // A physical miss (closed on nothing, or lost on the lift) leaves the object near where the grasp aimed, and the
+    // hand has learnt nothing a new look would not show: look again from the missed grasp's own pregrasp. Anything
+    // else (nothing seen, no viable grasp, blocked, preempted) would fail the same way again.
+    const bool missed = (s.code == PickupResult::TACTILE_FAILURE && !result->phase_names.empty() &&
+                         result->phase_names.back() == "GRASP") ||
+                        s.code == PickupResult::DROPPED_AFTER_LIFT;
+    if (!missed || regrasp >= regrasps_ || result->chosen_grasp.header.frame_id.empty()) return s;
+    ROS_WARN("pick_executive: %s; regrasp %d of %d from the missed grasp's pregrasp", s.message.c_str(), regrasp + 1,
+             regrasps_);
+    pregrasp = toMsg(backOff(fromMsg(result->chosen_grasp.pose), backoff_), result->chosen_grasp.header.frame_id);
+  }
+}
 
+PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geometry_msgs::PoseStamped& pregrasp,
+                                             double lift, PickupResult* result) {
+  result->chosen_grasp = geometry_msgs::PoseStamped();  // a regrasp's result names its own grasp or none
   // --- Pregrasp: open wide (the camera sees between the fingers, and the pad baselines need free pads).
   startPhase(Phase::kMoveToPregrasp);
   reactive_tactile::GripperCommandResult g;
-  s = commandGripper(max_gap_, max_contact_force_, &g);
+  Status s = commandGripper(max_gap_, max_contact_force_, &g);
   if (s.ok()) s = approachPregrasp(pregrasp);
   if (s.ok()) s = moveReached(pregrasp, true, "move to the pregrasp");
   endPhase(result);

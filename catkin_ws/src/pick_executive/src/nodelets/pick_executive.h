@@ -85,7 +85,11 @@ class PickExecutive {
   Status autoPregrasp(geometry_msgs::PoseStamped* pregrasp);
   /// Waits (wall time, cloud_timeout) for a cloud on @p topic stamped after @p after; subscribed only meanwhile.
   Status waitCloud(const std::string& topic, const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
+  /// A pickup: goal checks, then attempt() from the goal's pregrasp and, after a physical miss, up to ~regrasps more
+  /// from the missed grasp's pregrasp (phases appended to @p result).
   Status run(const PickupGoal& goal, PickupResult* result);
+  /// One pass of the pipeline from @p pregrasp: move there, sense, searches, grasp, lift by @p lift, verdict.
+  Status attempt(const PickupGoal& goal, const geometry_msgs::PoseStamped& pregrasp, double lift, PickupResult* result);
   /// Multi-view SENSE: a fresh map around the pregrasp's target, the head cloud (~multi_view_head) and @p count
   /// gripper views on viewArc fused in it (a view whose move is blocked is skipped, the last is the pregrasp's own);
   /// @p fused is the map's cloud. Also takes the pad baselines (as sense()).
@@ -168,6 +172,7 @@ class PickExecutive {
   double carry_force_ = 60.0;
   double loaded_position_tolerance_ = 0.03, loaded_angle_tolerance_ = 0.1;
   int max_consecutive_failures_ = 2, max_attempts_ = 20;
+  int regrasps_ = 1;  ///< new looks and grasps of one pickup after a physical miss (ours; the paper: 0)
   std::vector<std::string> finger_joints_;
 
   std::unique_ptr<MoveClient> move_client_;

@@ -530,7 +530,8 @@ def clutter_scene_summary(initial, final, attempts, stop_name="", has_location=T
     ends) unless objects were still on the table, where it is the paper's first failure mode (out of view) and its
     reason is kept as a failure.
     Returns a dict: present (on the table after loading), removed, elsewhere (off the table, not in the bin: floor,
-    hand), left (still on the table), attempts, grasp_attempts (pickups that reached the GRASP phase), successes,
+    hand), left (still on the table), attempts, grasp_attempts (pickups that reached the GRASP phase), grasps (GRASP
+    phases: a pickup's regrasp after a miss adds one), successes,
     grasp_success_rate (successes / attempts; None without attempts), removal_rate, failures {reason: count}.
     """
     present = sorted(n for n, v in initial.items() if v["location"] == "ON_TABLE")
@@ -556,6 +557,7 @@ def clutter_scene_summary(initial, final, attempts, stop_name="", has_location=T
         "left": left,
         "attempts": len(counted),
         "grasp_attempts": sum(1 for a in counted if "GRASP" in (a.get("phase_names") or [])),
+        "grasps": sum((a.get("phase_names") or []).count("GRASP") for a in counted),
         "successes": successes,
         "grasp_success_rate": successes / len(counted) if counted else None,
         "removal_rate": n_removed / len(present) if present else None,
@@ -565,7 +567,7 @@ def clutter_scene_summary(initial, final, attempts, stop_name="", has_location=T
 
 def clutter_totals(summaries):
     """Totals over per-scene clutter_scene_summary() dicts (same keys; rates recomputed from the sums)."""
-    keys = ("present", "removed", "elsewhere", "left", "attempts", "grasp_attempts", "successes")
+    keys = ("present", "removed", "elsewhere", "left", "attempts", "grasp_attempts", "grasps", "successes")
     total = {k: sum(s[k] for s in summaries) for k in keys}
     failures = {}
     for s in summaries:
