@@ -40,7 +40,7 @@ target_link_libraries(grasp_adjust_core ${PCL_LIBRARIES} yaml-cpp)
 # Cloud fusion in an OctoMap (its own library: the search does not need OctoMap).
 add_library(grasp_adjust_fusion src/cloud_fusion.cpp)
 target_include_directories(grasp_adjust_fusion SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(grasp_adjust_fusion ${OCTOMAP_LIBRARIES})
+target_link_libraries(grasp_adjust_fusion grasp_adjust_core ${OCTOMAP_LIBRARIES})  # mapPoints uses removeHandPoints
 # No FMA contraction: the fast and brute-force evaluators must round alike (they are compared bit for bit).
 target_compile_options(grasp_adjust_core PRIVATE -ffp-contract=off)
 

@@ -1,5 +1,7 @@
 #include "grasp_adjust/cloud_fusion.h"
 
+#include "grasp_adjust/prepared_cloud.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -42,6 +44,18 @@ constexpr std::uint8_t kFree = 1, kOccupied = 2, kEndpoint = 4;
 // resolution) goes through OctoMap's own insertion.
 constexpr size_t kMaxGridCells = size_t(1) << 26;
 }  // namespace
+
+std::vector<Eigen::Vector3f> mapPoints(pcl::PointCloud<pcl::PointXYZ>& sensor_cloud,
+                                       const Eigen::Isometry3f& map_from_sensor, const GripperModel* hand,
+                                       const Eigen::Isometry3f& hand_from_sensor, float padding) {
+  if (hand) removeHandPoints(sensor_cloud, *hand, hand_from_sensor, padding);
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(sensor_cloud.size());
+  for (const auto& p : sensor_cloud)
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+      points.push_back(map_from_sensor * Eigen::Vector3f(p.x, p.y, p.z));
+  return points;
+}
 
 InsertStats CloudFusion::insert(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& origin,
                                 double max_range) {

@@ -1,4 +1,5 @@
 #include "grasp_adjust/cloud_fusion.h"
+#include "grasp_adjust/gripper_model.h"
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -163,4 +164,27 @@ TEST(CloudFusion, RangeWorkspaceResetClearAndSave) {
   FusionParams bad;
   bad.resolution = 0;
   EXPECT_THROW(CloudFusion{bad}, std::invalid_argument);
+}
+
+TEST(CloudFusion, MapPointsLeavesOutTheHandAndNaNsAndMovesTheRest) {
+  const GripperModel hand;
+  // The sensor 5 cm behind G along Gx; the map frame 1 m below the sensor.
+  Eigen::Isometry3f hand_from_sensor = Eigen::Isometry3f::Identity();
+  hand_from_sensor.translation() = Eigen::Vector3f(-0.05f, 0.f, 0.f);
+  Eigen::Isometry3f map_from_sensor = Eigen::Isometry3f::Identity();
+  map_from_sensor.translation() = Eigen::Vector3f(0.f, 0.f, 1.f);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  auto addAtG = [&](float x, float y, float z) {
+    const Eigen::Vector3f p = hand_from_sensor.inverse() * Eigen::Vector3f(x, y, z);
+    cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  };
+  addAtG(0.16f, 0.06f, 0.f);  // on the left finger: left out
+  addAtG(0.16f, 0.f, 0.f);    // between the fingers: kept
+  cloud.push_back(pcl::PointXYZ(std::nanf(""), 0.f, 0.f));
+  pcl::PointCloud<pcl::PointXYZ> copy = cloud;
+  const std::vector<Eigen::Vector3f> points = mapPoints(cloud, map_from_sensor, &hand, hand_from_sensor, 0.01f);
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_TRUE(points[0].isApprox(map_from_sensor * hand_from_sensor.inverse() * Eigen::Vector3f(0.16f, 0.f, 0.f)));
+  // Without a hand model only the NaN goes.
+  EXPECT_EQ(mapPoints(copy, map_from_sensor, nullptr, hand_from_sensor, 0.01f).size(), 2u);
 }

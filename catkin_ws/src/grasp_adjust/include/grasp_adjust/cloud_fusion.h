@@ -6,7 +6,10 @@
 #pragma once
 
 #include <octomap/OcTree.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 
@@ -36,6 +39,17 @@ struct InsertStats {
   size_t points_used = 0;     ///< inside the workspace and within range
   size_t voxels_updated = 0;  ///< voxels whose occupancy this insertion updated (free and occupied)
 };
+
+class GripperModel;
+
+/**
+ * @brief What insert() takes from one sensor cloud: its finite points moved into the map frame by
+ * @p map_from_sensor, the hand's own points (removeHandPoints: @p hand posed by @p hand_from_sensor, its boxes grown
+ * by @p padding) left out first when @p hand is given, since they would stay in the map as obstacles.
+ */
+std::vector<Eigen::Vector3f> mapPoints(pcl::PointCloud<pcl::PointXYZ>& sensor_cloud,
+                                       const Eigen::Isometry3f& map_from_sensor, const GripperModel* hand,
+                                       const Eigen::Isometry3f& hand_from_sensor, float padding);
 
 /**
  * @brief The occupancy map. Clouds are given in the map frame with the sensor origin they were seen from; points

@@ -200,10 +200,17 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
                 "cloud has no finite points (" + std::to_string(sensor_cloud.size()) + " points, all NaN or empty)");
   }
 
+  // The cloud cropped to what a search from a frame can reach, and a search there: once, or twice when re-centred.
+  const auto crop = [&](const PoseFrame& f) {
+    return prepareCloud(sensor_cloud, world_from_sensor.cast<float>(), prepare_params, has_table, table_height,
+                        searchRegion(mode, f, model_, search_params));
+  };
+  const auto searchIn = [&](const PreparedCloud::Ptr& c, const PoseFrame& f, std::unique_ptr<GraspEvaluator>* ev) {
+    *ev = std::make_unique<GraspEvaluator>(model_, c, f, eval_params);
+    return search(**ev, mode, search_params, progress);
+  };
   const PoseFrame frame(world_from_pose_frame * pose_in, model_.box(BoxId::kTarget).centre().cast<double>());
-  const PreparedCloud::Ptr prepared =
-      prepareCloud(sensor_cloud, world_from_sensor.cast<float>(), prepare_params, has_table, table_height,
-                   searchRegion(mode, frame, model_, search_params));
+  const PreparedCloud::Ptr prepared = crop(frame);
   if (prepared->empty()) {
     const PrepareStats& st = prepared->stats();
     return fail(AdjustGraspResult::EMPTY_CLOUD,
@@ -212,8 +219,7 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
                     " within reach of the search, " + std::to_string(st.outliers) +
                     " of them isolated; check the pose, the table height and the cloud frame");
   }
-  job.evaluator = std::make_unique<GraspEvaluator>(model_, prepared, frame, eval_params);
-  job.outcome = search(*job.evaluator, mode, search_params, progress);
+  job.outcome = searchIn(prepared, frame, &job.evaluator);
   if (job.outcome.cancelled) return fail(AdjustGraspResult::PREEMPTED, "preempted");
   const auto viable = [&mode](const SearchOutcome& o) {
     return !o.results.empty() && (mode == SearchMode::kSinglePose || o.results.front().viable);
@@ -225,11 +231,8 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     // Once more on a grid centred on the nearest object; its own crop, so the search stays exact there.
     const PoseFrame moved_frame(moved, frame.pivotG());
     const double shift = (moved.translation() - frame.intended().translation()).norm();
-    const PreparedCloud::Ptr again =
-        prepareCloud(sensor_cloud, world_from_sensor.cast<float>(), prepare_params, has_table, table_height,
-                     searchRegion(mode, moved_frame, model_, search_params));
-    auto evaluator = std::make_unique<GraspEvaluator>(model_, again, moved_frame, eval_params);
-    SearchOutcome second = search(*evaluator, mode, search_params, progress);
+    std::unique_ptr<GraspEvaluator> evaluator;
+    SearchOutcome second = searchIn(crop(moved_frame), moved_frame, &evaluator);
     if (second.cancelled) return fail(AdjustGraspResult::PREEMPTED, "preempted");
     recentred = "; the grid re-centred " + std::to_string(static_cast<int>(std::lround(shift * 1000))) +
                 " mm away on the nearest object found nothing either";

@@ -101,13 +101,9 @@ void CloudFusionServer::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud, d
   }
   pcl::PointCloud<pcl::PointXYZ> sensor_points;
   pcl::fromROSMsg(*cloud, sensor_points);
-  if (!self_frame_.empty())
-    removeHandPoints(sensor_points, hand_model_, hand_sensor, static_cast<float>(self_padding_));
-  std::vector<Eigen::Vector3f> points;
-  points.reserve(sensor_points.size());
-  for (const auto& p : sensor_points)
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-      points.push_back(map_sensor * Eigen::Vector3f(p.x, p.y, p.z));
+  const std::vector<Eigen::Vector3f> points =
+      mapPoints(sensor_points, map_sensor, self_frame_.empty() ? nullptr : &hand_model_, hand_sensor,
+                static_cast<float>(self_padding_));
   if (points.empty()) {
     ROS_WARN_THROTTLE(5.0, "cloud_fusion: cloud from %s has no finite points", cloud->header.frame_id.c_str());
     return;

@@ -687,13 +687,9 @@ PickExecutive::Status PickExecutive::addToMap(const sensor_msgs::PointCloud2Cons
   }
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::fromROSMsg(*msg, cloud);
-  // The hand's own fingers in a view (or the hand in the head's view) would stay in the map as obstacles.
-  grasp_adjust::removeHandPoints(cloud, hand_model_, hand_from_sensor, static_cast<float>(hand_padding_));
-  std::vector<Eigen::Vector3f> points;
-  points.reserve(cloud.size());
-  for (const auto& p : cloud)
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-      points.push_back(map_from_sensor * Eigen::Vector3f(p.x, p.y, p.z));
+  // The hand's own fingers in a view (or the hand in the head's view) are left out.
+  const std::vector<Eigen::Vector3f> points = grasp_adjust::mapPoints(
+      cloud, map_from_sensor, &hand_model_, hand_from_sensor, static_cast<float>(hand_padding_));
   const grasp_adjust::InsertStats st = fusion_->insert(points, map_from_sensor.translation(), max_range);
   ROS_DEBUG("pick_executive: multi-view: %zu of %zu points from %s in the map", st.points_used, st.points_in,
             msg->header.frame_id.c_str());
@@ -723,8 +719,11 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
   if (!s.ok()) return s;
   s = ensureClients(goal.use_reactive);
   if (!s.ok()) return s;
+  std::string missed_first;  // the first pass's miss, named in a failed regrasp's message
   for (int regrasp = 0;; ++regrasp) {
     s = attempt(goal, pregrasp, lift, result);
+    if (!s.ok() && regrasp > 0)
+      s.message += " (in regrasp " + std::to_string(regrasp) + ", after: " + missed_first + ")";
     // A physical miss (closed on nothing, or lost on the lift) leaves the object near where the grasp aimed, and the
     // hand has learnt nothing a new look would not show: look again from the missed grasp's own pregrasp. Anything
     // else (nothing seen, no viable grasp, blocked, preempted) would fail the same way again.
@@ -734,6 +733,7 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
     if (!missed || regrasp >= regrasps_ || result->chosen_grasp.header.frame_id.empty()) return s;
     ROS_WARN("pick_executive: %s; regrasp %d of %d from the missed grasp's pregrasp", s.message.c_str(), regrasp + 1,
              regrasps_);
+    if (regrasp == 0) missed_first = s.message;
     pregrasp = toMsg(backOff(fromMsg(result->chosen_grasp.pose), backoff_), result->chosen_grasp.header.frame_id);
   }
 }
