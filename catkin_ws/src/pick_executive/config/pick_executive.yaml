@@ -26,6 +26,9 @@ max_lift: 0.3                    # largest lift_height accepted
 regrasps: 1                      # after a physical miss (the grasp closed on nothing, or the object slipped out on
                                  # the lift) look and grasp again, this many times, from the missed grasp's pregrasp
                                  # (0-3; ours: the paper's pickup has one try; results count the GRASP phases)
+local_replans: 1                 # LOCAL_SEARCH finding no viable grasp on the closer look (use_global goals): a
+                                 # GLOBAL_SEARCH on that look, the move to its pregrasp and one more look and local
+                                 # search, this many times (0-3; ours: the paper's pickup fails there)
 
 # --- Verdict ---
 finger_joints: [r_gripper_l_finger_joint, r_gripper_r_finger_joint]  # gap = sum of these joint_states positions

@@ -1,6 +1,6 @@
 // The pick executive on the whole simulated stack (rostest: test/sim_pickup.test): an invalid goal is refused
 // without moving the hand, then one TOP pickup of the soup can with global search and the reactive grasp succeeds
-// (the executive's own regrasp after a physical miss allowed), and the simulator's ground truth (used here only, never
+// (the executive's own re-plan and regrasp allowed), and the simulator's ground truth (used here only, never
 // by the executive) shows the can lifted by ~lift_height.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -109,20 +110,17 @@ TEST_F(SimPickup, TopPickupWithGlobalSearchAndReactiveGraspLiftsTheCan) {
   EXPECT_EQ(r->error_code, pick_executive::PickupResult::SUCCESS) << r->error_message;
   EXPECT_EQ(client_.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_NEAR(rise, lift, 0.2 * lift) << "ground truth: the can did not rise with the hand";
-  // Every phase of the global pipeline ran once, in order (SENSE twice), each timed; after a miss (the first pass
-  // ending at GRASP or VERDICT) the whole pipeline once more from the missed grasp's pregrasp.
-  const std::vector<std::string> expected{
-      "MOVE_TO_PREGRASP", "SENSE", "GLOBAL_SEARCH", "MOVE_TO_NEW_PREGRASP", "SENSE", "LOCAL_SEARCH", "GRASP", "LIFT",
-      "VERDICT"};
-  ASSERT_GE(r->phase_names.size(), expected.size());
-  const size_t first = r->phase_names.size() - expected.size();
-  EXPECT_EQ(std::vector<std::string>(r->phase_names.begin() + first, r->phase_names.end()), expected);
-  if (first > 0) {
-    std::printf("  (regrasp after a miss in the first pass)\n");
-    EXPECT_TRUE(first == 7 || first == 9) << "the first pass may end only at GRASP or VERDICT";
-    EXPECT_EQ(std::vector<std::string>(r->phase_names.begin(), r->phase_names.begin() + first),
-              std::vector<std::string>(expected.begin(), expected.begin() + first));
-  }
+  // Every phase of the global pipeline in order (SENSE twice), each timed. Allowed extras, each at most once: the
+  // executive's re-plan when the closer look's LOCAL_SEARCH finds nothing (GLOBAL_SEARCH, move, look, LOCAL_SEARCH
+  // again), and its regrasp after a miss (the whole pipeline once more, the missed pass ending at GRASP or VERDICT).
+  std::string phases;
+  for (const std::string& name : r->phase_names) phases += name + " ";
+  const std::string pass = "MOVE_TO_PREGRASP SENSE (GLOBAL_SEARCH MOVE_TO_NEW_PREGRASP SENSE LOCAL_SEARCH ){1,2}GRASP ";
+  EXPECT_TRUE(std::regex_match(phases, std::regex("(" + pass + "(LIFT VERDICT )?)?" + pass + "LIFT VERDICT ")))
+      << phases;
+  const std::string plain =
+      "MOVE_TO_PREGRASP SENSE GLOBAL_SEARCH MOVE_TO_NEW_PREGRASP SENSE LOCAL_SEARCH GRASP LIFT VERDICT ";
+  if (phases != plain) std::printf("  (re-plan or regrasp: %s)\n", phases.c_str());
   ASSERT_EQ(r->phase_times.size(), r->phase_names.size());
   for (double t : r->phase_times) EXPECT_GE(t, 0.0);
   EXPECT_EQ(r->chosen_grasp.header.frame_id, "base_footprint");

@@ -126,6 +126,11 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     ROS_ERROR("pick_executive: ~regrasps must be 0-3, not %d; using 1", regrasps_);
     regrasps_ = 1;
   }
+  pnh_.param("local_replans", local_replans_, local_replans_);
+  if (local_replans_ < 0 || local_replans_ > 3) {
+    ROS_ERROR("pick_executive: ~local_replans must be 0-3, not %d; using 1", local_replans_);
+    local_replans_ = 1;
+  }
   if (!(transfer_speed_ > 0) || !std::isfinite(carry_height_) || !(clear_lift_ > 0) || max_consecutive_failures_ < 1 ||
       max_attempts_ < 1) {
     ROS_ERROR(
@@ -761,32 +766,43 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
   // The grasp a pregrasp stands for: backoff ahead along Gx (the searches start there, at the object's height).
   grasp_adjust::GraspCandidate chosen;
   chosen.pose = toMsg(backOff(fromMsg(pregrasp.pose), -backoff_), pregrasp.header.frame_id);
-  if (goal.use_global) {
+  // GLOBAL_SEARCH on the cloud in hand, then the move to the new pregrasp and a fresh look from there.
+  const auto replan = [&]() -> Status {
     startPhase(Phase::kGlobalSearch);
-    s = adjust(grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH, chosen.pose, cloud, &chosen);
+    Status r = adjust(grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH, chosen.pose, cloud, &chosen);
     endPhase(result);
-    if (!s.ok()) return s;
+    if (!r.ok()) return r;
 
     startPhase(Phase::kMoveToNewPregrasp);
-    s = moveReached(toMsg(backOff(fromMsg(chosen.pose.pose), backoff_), chosen.pose.header.frame_id), true,
+    r = moveReached(toMsg(backOff(fromMsg(chosen.pose.pose), backoff_), chosen.pose.header.frame_id), true,
                     "move to the new pregrasp");
     endPhase(result);
-    if (!s.ok()) return s;
+    if (!r.ok()) return r;
 
     startPhase(Phase::kSense);
-    s = sense(ros::Time::now(), &cloud);
+    r = sense(ros::Time::now(), &cloud);
     // Multi-view: the new pregrasp's view joins the map, and the local search plans on the map.
-    if (s.ok() && multi_view) s = addToMap(cloud, view_gripper_range_);
-    if (s.ok() && multi_view) s = mapCloud(cloud->header.stamp, &cloud);
+    if (r.ok() && multi_view) r = addToMap(cloud, view_gripper_range_);
+    if (r.ok() && multi_view) r = mapCloud(cloud->header.stamp, &cloud);
     endPhase(result);
+    return r;
+  };
+  if (goal.use_global) {
+    s = replan();
     if (!s.ok()) return s;
   }
 
-  if (!goal.skip_local) {
+  for (int replans = 0; !goal.skip_local; ++replans) {
     startPhase(Phase::kLocalSearch);
     s = adjust(grasp_adjust::AdjustGraspGoal::LOCAL_SEARCH, chosen.pose, cloud, &chosen);
     endPhase(result);
-    if (!s.ok()) return s;
+    if (s.ok()) break;
+    // The closer look may show the chosen grasp colliding, or the object elsewhere than the first look put it: a
+    // global search on this look (ours; the paper stops here) finds the grasp it does allow, looked at once more.
+    if (s.code != PickupResult::NO_VIABLE_GRASP || !goal.use_global || replans >= local_replans_) return s;
+    ROS_WARN("pick_executive: %s; re-planning with GLOBAL_SEARCH on this look", s.message.c_str());
+    const Status r = replan();
+    if (!r.ok()) return {r.code, r.message + " (re-planning after: " + s.message + ")"};
   }
   result->chosen_grasp = chosen.pose;
 

@@ -172,7 +172,8 @@ class PickExecutive {
   double carry_force_ = 60.0;
   double loaded_position_tolerance_ = 0.03, loaded_angle_tolerance_ = 0.1;
   int max_consecutive_failures_ = 2, max_attempts_ = 20;
-  int regrasps_ = 1;  ///< new looks and grasps of one pickup after a physical miss (ours; the paper: 0)
+  int regrasps_ = 1;       ///< new looks and grasps of one pickup after a physical miss (ours; the paper: 0)
+  int local_replans_ = 1;  ///< GLOBAL_SEARCH re-plans on the closer look when LOCAL_SEARCH finds nothing (ours)
   std::vector<std::string> finger_joints_;
 
   std::unique_ptr<MoveClient> move_client_;
