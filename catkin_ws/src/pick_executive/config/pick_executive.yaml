@@ -19,6 +19,8 @@ approach_backoff: 0.2            # the way to a pregrasp: at carry height over t
                                  # Gx, down there, then in (above a top pregrasp; the robot's side of a side one)
 move_speed: 0.1                  # m/s of free moves
 max_contact_force: 20.0          # N, reactive grasp force limit, plain close effort, lift force limit
+hold_force: 50.0                 # N, squeeze from the end of the grasp until the release (reactive_tactile's firm
+                                 # close effort; the grasp itself closes at max_contact_force)
 max_gap: 0.09                    # widest opening
 min_opening: 0.02                # narrowest approach opening sent to the grasp
 opening_margin: 0.0              # added to grasp_adjust's suggested opening (which already has its own margin)

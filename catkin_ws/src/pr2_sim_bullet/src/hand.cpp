@@ -108,6 +108,12 @@ void Hand::makeBody(Body& b, const LinkDescription& link, double mass, const btV
     // The pads are rubber: a compliant contact (spring-damper) instead of a rigid one, so a squeeze settles
     // instead of chattering between rigid impulses.
     b.body->setContactStiffnessAndDamping(params_.pad_stiffness, params_.pad_damping);
+    // Friction anchors: a contact point is kept where it first touched for as long as its friction stays inside the
+    // Coulomb cone, instead of being re-made each step. Without them a squeezed object creeps out of the pads under
+    // a steady load (measured: a 1 kg milk carton held from the side slid 3-4 cm along the fingers during the
+    // carry to the bin and fell); with them it sticks until friction truly gives way.
+    if (params_.friction_anchors)
+      b.body->setCollisionFlags(b.body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
   }
   b.body->setFlags(b.body->getFlags() | BT_DISABLE_WORLD_GRAVITY);
   b.body->setGravity(btVector3(0, 0, 0));

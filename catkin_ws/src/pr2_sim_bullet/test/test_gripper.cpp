@@ -211,6 +211,43 @@ TEST(Hand, HoldsACanGraspedFromTheTopThroughTheLift) {
   }
 }
 
+TEST(Hand, HoldsAHeavyCartonGraspedOffCentreFromTheTopThroughTheCarry) {
+  // The clutter scenes' 0.98 kg milk carton (7 x 7 x 19.5 cm), a top grasp 4 cm deep, 1 cm off its axis along Gz,
+  // squeezed with the pick executive's 50 N hold, lifted 20 cm and carried 65 cm sideways at 0.1 m/s. Without the
+  // pads' friction anchors it creeps down out of the pads and falls (measured: 11 of 12 such cases); with them it stays.
+  const Eigen::Isometry3d down(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+  const char* scene = R"(
+table: {height: 0.75, centre: [0.6, 0.0], size: [1.2, 0.8]}
+objects:
+  - name: milk_carton
+    shape: box
+    size: [0.07, 0.07, 0.195]
+    mass: 0.98
+    pose: {xyz: [0.61, 0.0, 0.8475]}
+)";
+  const double palm_z = 0.75 + 0.195 + 0.17 - 0.04;  // the pads' palm end (about 0.17 m along Gx) 4 cm into the top
+  auto world = gripperWorld(scene, Eigen::Translation3d(0.6, 0.0, palm_z + 0.1) * down);
+  World& w = *world;
+  w.commandFingers(0.09, 20);
+  runFor(w, 1.0);
+  w.startMove(Eigen::Translation3d(0.6, 0.0, palm_z) * down, 0.05, false);
+  runMove(w, 5.0);
+  w.commandFingers(0.0, 20);
+  runFor(w, 2.0);
+  w.commandFingers(0.0, 50);
+  runFor(w, 1.0);
+  ASSERT_NEAR(w.fingerStatus().gap, 0.07, 0.003) << "closed on the carton";
+  const double in_hand = (w.palmPose().inverse() * w.objectPose("milk_carton").translation()).x();
+  w.startMove(Eigen::Translation3d(0.6, 0.0, palm_z + 0.2) * down, 0.1, false);
+  runMove(w, 10.0);
+  w.startMove(Eigen::Translation3d(0.6, -0.65, palm_z + 0.2) * down, 0.1, false);
+  runMove(w, 20.0);
+  runFor(w, 2.0);
+  const double after = (w.palmPose().inverse() * w.objectPose("milk_carton").translation()).x();
+  EXPECT_LT(after - in_hand, 0.02) << "the carton slid " << after - in_hand << " m down the pads";
+  EXPECT_GT(w.objectPose("milk_carton").translation().z(), 0.95) << "the carton fell";
+}
+
 TEST(Hand, PushingACanHighTipsItOver) {
   auto world = gripperWorld(kCanScene, palmAt(0.30, 0.0, 0.84));
   World& w = *world;

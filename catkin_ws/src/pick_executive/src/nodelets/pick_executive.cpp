@@ -101,6 +101,7 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("carry_height", carry_height_, carry_height_);
   pnh_.param("approach_backoff", approach_backoff_, approach_backoff_);
   pnh_.param("carry_force", carry_force_, carry_force_);
+  pnh_.param("hold_force", hold_force_, hold_force_);
   pnh_.param("loaded_position_tolerance", loaded_position_tolerance_, loaded_position_tolerance_);
   pnh_.param("loaded_angle_tolerance", loaded_angle_tolerance_, loaded_angle_tolerance_);
   if (!(loaded_position_tolerance_ >= 0) || !(loaded_angle_tolerance_ >= 0) ||
@@ -112,6 +113,10 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   if (!(carry_force_ > 0) || !std::isfinite(carry_force_)) {
     ROS_ERROR("pick_executive: ~carry_force must be a positive force; using 60 N");
     carry_force_ = 60.0;
+  }
+  if (!(hold_force_ > 0) || !std::isfinite(hold_force_)) {
+    ROS_ERROR("pick_executive: ~hold_force must be a positive force; using 50 N");
+    hold_force_ = 50.0;
   }
   if (!(approach_backoff_ >= 0) || !std::isfinite(approach_backoff_)) {
     ROS_ERROR("pick_executive: ~approach_backoff must be a non-negative distance; using 0.2");
@@ -809,6 +814,15 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
   startPhase(Phase::kGrasp);
   geometry_msgs::PoseStamped hand;
   s = goal.use_reactive ? graspReactive(chosen, &hand) : graspPlain(chosen, &hand);
+  // The grasp touched gently (its contact force limit); what holds the object from the lift on is the full squeeze.
+  // Measured on the paper clutter scenes: at 20 N most objects lost were tall ones (milk carton, bottles) turning
+  // out of a grip off their centre of mass during the transfer to the bin.
+  if (s.ok()) {
+    reactive_tactile::GripperCommandResult g;
+    s = commandGripper(0.0, hold_force_, &g);
+    ROS_INFO("pick_executive: holding at %.1f N: gap %.4f m, effort %.1f N%s", hold_force_, g.position, g.effort,
+             g.stalled ? ", stalled on the object" : "");
+  }
   endPhase(result);
   if (!s.ok()) return s;
 

@@ -60,6 +60,7 @@ struct HandParams {
   double pad_stiffness = 30000.0;       ///< N/m of the rubber pads' contact (50 N squeeze: under 2 mm of compression)
   double pad_damping = 200.0;           ///< N s/m of the pads' contact
   double pad_spinning_friction = 0.01;  ///< m: torsional friction of the soft pads (torque = this * normal force)
+  bool friction_anchors = true;         ///< keep the pads' contact points while they stick (Bullet friction anchors)
   double finger_gain = 10.0;            ///< 1/s: finger speed = gain * position error, up to the joint's velocity limit
   double coupling_gain = 40.0;          ///< 1/s: the right finger follows the left one's position at this rate ...
   double coupling_force = 300.0;  ///< N ... with this force: the coupling of the real fingers, stiff against side loads
