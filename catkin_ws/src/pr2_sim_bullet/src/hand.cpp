@@ -110,8 +110,8 @@ void Hand::makeBody(Body& b, const LinkDescription& link, double mass, const btV
     b.body->setContactStiffnessAndDamping(params_.pad_stiffness, params_.pad_damping);
     // Friction anchors: a contact point is kept where it first touched for as long as its friction stays inside the
     // Coulomb cone, instead of being re-made each step. Without them a squeezed object creeps out of the pads under
-    // a steady load (measured: a 1 kg milk carton held from the side slid 3-4 cm along the fingers during the
-    // carry to the bin and fell); with them it sticks until friction truly gives way.
+    // a steady load (measured: a 1 kg milk carton grasped from the top off its axis slid 3-4 cm down the pads
+    // during the carry to the bin and fell); with them it sticks until friction truly gives way.
     if (params_.friction_anchors)
       b.body->setCollisionFlags(b.body->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
   }

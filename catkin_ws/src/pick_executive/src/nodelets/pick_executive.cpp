@@ -815,8 +815,8 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
   geometry_msgs::PoseStamped hand;
   s = goal.use_reactive ? graspReactive(chosen, &hand) : graspPlain(chosen, &hand);
   // The grasp touched gently (its contact force limit); what holds the object from the lift on is the full squeeze.
-  // Measured on the paper clutter scenes: at 20 N most objects lost were tall ones (milk carton, bottles) turning
-  // out of a grip off their centre of mass during the transfer to the bin.
+  // Measured on the paper clutter scenes: at 20 N most objects lost were heavy ones held off their centre of mass
+  // (the 1 kg milk carton) creeping down the pads during the transfer to the bin.
   if (s.ok()) {
     reactive_tactile::GripperCommandResult g;
     s = commandGripper(0.0, hold_force_, &g);

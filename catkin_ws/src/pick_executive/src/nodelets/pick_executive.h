@@ -170,7 +170,7 @@ class PickExecutive {
   Eigen::Vector3d bin_position_{0.6, -0.65, 0.8};
   double carry_height_ = 1.25, transfer_speed_ = 0.1, clear_lift_ = 0.1, approach_backoff_ = 0.2;
   double carry_force_ = 60.0;
-  double hold_force_ = 50.0;  ///< N of the squeeze from the lift on (reactive_tactile's firm close effort)
+  double hold_force_ = 50.0;  ///< N of the squeeze from the grasp to the release (reactive_tactile's firm close effort)
   double loaded_position_tolerance_ = 0.03, loaded_angle_tolerance_ = 0.1;
   int max_consecutive_failures_ = 2, max_attempts_ = 20;
   int regrasps_ = 1;       ///< new looks and grasps of one pickup after a physical miss (ours; the paper: 0)
