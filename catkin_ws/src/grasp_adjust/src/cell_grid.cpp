@@ -22,6 +22,7 @@ void CellGrid::build(size_t n, const float* x, const float* y, const float* z, f
     lo[a] = v.minCoeff();
     hi[a] = v.maxCoeff();
   }
+  max_cells = std::min(max_cells, size_t{1} << 30);
   cell = std::max(1e-3f, cell_size);
   for (;;) {
     for (int a = 0; a < 3; ++a) dims[a] = static_cast<int>(std::floor((hi[a] - lo[a]) / cell)) + 1;
@@ -34,15 +35,20 @@ void CellGrid::build(size_t n, const float* x, const float* y, const float* z, f
   // order holds each point's cell until the scatter below needs it as output: cell_of_ keeps them instead, and is
   // kept between builds so that rebuilding a view allocates nothing.
   cell_of_.resize(n);
-  start.assign(cells + 1, 0);
+  // 32-bit cell arithmetic (at most 2^30 cells, above) so that GCC vectorises this loop (it was scalar: the per-yaw
+  // views' builds went from 10 to 8.4 % of a global search).
+  const int mx = dims[0] - 1, my = dims[1] - 1, mz = dims[2] - 1, sy = dims[0], sz = dims[0] * dims[1];
+  const float ox = lo[0], oy = lo[1], oz = lo[2], inv = inv_cell;
+  uint32_t* __restrict out = cell_of_.data();
   for (size_t i = 0; i < n; ++i) {
     // Every coordinate is >= origin here, so truncation is the floor of cellOf() (same cells, no floor correction).
-    const int kx = std::min(dims[0] - 1, static_cast<int>((x[i] - lo[0]) * inv_cell));
-    const int ky = std::min(dims[1] - 1, static_cast<int>((y[i] - lo[1]) * inv_cell));
-    const int kz = std::min(dims[2] - 1, static_cast<int>((z[i] - lo[2]) * inv_cell));
-    cell_of_[i] = static_cast<uint32_t>((static_cast<size_t>(kz) * dims[1] + ky) * dims[0] + kx);
-    ++start[cell_of_[i]];
+    const int kx = std::min(mx, static_cast<int>((x[i] - ox) * inv));
+    const int ky = std::min(my, static_cast<int>((y[i] - oy) * inv));
+    const int kz = std::min(mz, static_cast<int>((z[i] - oz) * inv));
+    out[i] = static_cast<uint32_t>(kz * sz + ky * sy + kx);
   }
+  start.assign(cells + 1, 0);
+  for (size_t i = 0; i < n; ++i) ++start[cell_of_[i]];
   // Inclusive prefix sums make start[c] the end of cell c; the backward scatter then moves each start[c] down to
   // the beginning of its cell, and visiting points from the last keeps them in input order within a cell (stable).
   for (size_t c = 1; c < cells; ++c) start[c] += start[c - 1];

@@ -32,18 +32,56 @@ namespace {
 constexpr float kCoordScale = 1048576.0f;   // 2^20: centroid sums in units of about 1 um
 constexpr float kNormalScale = 1048576.0f;  // 2^20: normals terms lie in [0, 1]
 
-/// Component along Gy of a rotated normal; a missing (NaN) normal becomes 1/sqrt(2), an angle of 45 deg to Gy, whose
-/// normals term (2 c^2 - 1)^2 is below 2^-20 and so adds exactly nothing, like the paper's 45-degree case.
-inline float normalAlongGy(const float (&r)[9], float nx, float ny, float nz) {
-  const float g = r[3] * nx + r[4] * ny + r[5] * nz;
-  return std::isfinite(g) ? g : 0.70710678f;
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define GRASP_ADJUST_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define GRASP_ADJUST_CLONES
+#endif
+
+/**
+ * q = R^T p of points [begin, end) of @p cloud into @p out (four arrays: q x, q y, q z, and the normal's component
+ * along Gy) from index @p at: the one rotation of cloud points all three evaluation paths use. A missing (NaN) normal
+ * becomes 1/sqrt(2), an angle of 45 deg to Gy, whose normals term (2 c^2 - 1)^2 is below 2^-20 and so adds exactly
+ * nothing, like the paper's 45-degree case. Branch-free on local copies of R so that GCC vectorises it (the
+ * per-yaw view build was a scalar loop reloading R at every point: about 3x slower). Plain multiplies and adds (no FMA
+ * in either clone), so every path gets bit-identical q.
+ */
+GRASP_ADJUST_CLONES void rotateLoop(size_t n, const float (&r)[9], const float* __restrict x, const float* __restrict y,
+                                    const float* __restrict z, const float* __restrict nx, const float* __restrict ny,
+                                    const float* __restrict nz, float* __restrict qx, float* __restrict qy,
+                                    float* __restrict qz, float* __restrict ngy) {
+  const float r0 = r[0], r1 = r[1], r2 = r[2], r3 = r[3], r4 = r[4], r5 = r[5], r6 = r[6], r7 = r[7], r8 = r[8];
+  for (size_t k = 0; k < n; ++k) {
+    qx[k] = r0 * x[k] + r1 * y[k] + r2 * z[k];
+    qy[k] = r3 * x[k] + r4 * y[k] + r5 * z[k];
+    qz[k] = r6 * x[k] + r7 * y[k] + r8 * z[k];
+    const float g = r3 * nx[k] + r4 * ny[k] + r5 * nz[k];
+    ngy[k] = g == g ? g : 0.70710678f;  // normals are unit or NaN, never infinite
+  }
 }
 
-/// q = R^T p, the one rotation of cloud points both evaluators use.
-inline void rotate(const float (&r)[9], float x, float y, float z, float& qx, float& qy, float& qz) {
-  qx = r[0] * x + r[1] * y + r[2] * z;
-  qy = r[3] * x + r[4] * y + r[5] * z;
-  qz = r[6] * x + r[7] * y + r[8] * z;
+/// Copies slots [begin, end) of the four source arrays to the four destinations in one loop (rows are short: four
+/// loops, one per array, took twice as long).
+GRASP_ADJUST_CLONES void copyRange(uint32_t begin, uint32_t end, const float* __restrict s0, const float* __restrict s1,
+                                   const float* __restrict s2, const float* __restrict s3, float* __restrict d0,
+                                   float* __restrict d1, float* __restrict d2, float* __restrict d3) {
+  const size_t n = end - begin;
+  s0 += begin;
+  s1 += begin;
+  s2 += begin;
+  s3 += begin;
+  for (size_t k = 0; k < n; ++k) {
+    d0[k] = s0[k];
+    d1[k] = s1[k];
+    d2[k] = s2[k];
+    d3[k] = s3[k];
+  }
+}
+
+inline void rotateInto(const PreparedCloud& cloud, const float (&r)[9], uint32_t begin, uint32_t end,
+                       const std::array<float*, 4>& out, size_t at) {
+  rotateLoop(end - begin, r, cloud.x() + begin, cloud.y() + begin, cloud.z() + begin, cloud.nx() + begin,
+             cloud.ny() + begin, cloud.nz() + begin, out[0] + at, out[1] + at, out[2] + at, out[3] + at);
 }
 
 /// Integer sums of the fused kernel (see GraspEvaluator::Accumulator).
@@ -131,11 +169,6 @@ inline __attribute__((always_inline)) void kernelBody(size_t n, const float* __r
   out.max_dy = std::max(out.max_dy, max_dy);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define GRASP_ADJUST_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define GRASP_ADJUST_CLONES
-#endif
 /// The per-point work of both evaluators, one branch-free loop that GCC vectorises (8 lanes where the CPU has AVX2,
 /// chosen at load time): see kernelBody.
 GRASP_ADJUST_CLONES void kernelChunk(size_t n, const float* __restrict qx, const float* __restrict qy,
@@ -252,10 +285,7 @@ Features GraspEvaluator::evaluateBruteForce(const PoseOffset& s) const {
   const PreparedCloud& cloud = *cloud_;
   const size_t n = cloud.size();
   std::vector<float> qx(n), qy(n), qz(n), ngy(n);
-  for (size_t i = 0; i < n; ++i) {
-    rotate(rt, cloud.x()[i], cloud.y()[i], cloud.z()[i], qx[i], qy[i], qz[i]);
-    ngy[i] = normalAlongGy(rt, cloud.nx()[i], cloud.ny()[i], cloud.nz()[i]);
-  }
+  rotateInto(cloud, rt, 0, static_cast<uint32_t>(n), {qx.data(), qy.data(), qz.data(), ngy.data()}, 0);
   Accumulator acc;
   accumulate(n, qx.data(), qy.data(), qz.data(), ngy.data(), c, acc);
   return finish(acc, s, pose);
@@ -285,11 +315,7 @@ GraspEvaluator::View& GraspEvaluator::viewFor(double yaw) {
   float* qy = gather_[1].data();
   float* qz = gather_[2].data();
   float* ngy = gather_[3].data();
-  const float *x = cloud.x(), *y = cloud.y(), *z = cloud.z(), *nx = cloud.nx(), *ny = cloud.ny(), *nz = cloud.nz();
-  for (size_t i = 0; i < n; ++i) {
-    rotate(v.rt, x[i], y[i], z[i], qx[i], qy[i], qz[i]);
-    ngy[i] = normalAlongGy(v.rt, nx[i], ny[i], nz[i]);
-  }
+  rotateInto(cloud, v.rt, 0, static_cast<uint32_t>(n), {qx, qy, qz, ngy}, 0);
   // Grid over q, at most 2^20 cells.
   v.grid.build(n, qx, qy, qz, static_cast<float>(params_.view_cell), size_t{1} << 20, order_);
   for (size_t slot = 0; slot < order_.size(); ++slot) {
@@ -312,16 +338,14 @@ Features GraspEvaluator::evaluateDirect(const PoseOffset& s, const Eigen::Isomet
     hi = hi.cwiseMax(w);
   }
   const PreparedCloud& cloud = *cloud_;
-  const float *x = cloud.x(), *y = cloud.y(), *z = cloud.z(), *nx = cloud.nx(), *ny = cloud.ny(), *nz = cloud.nz();
   size_t count = 0;
   cloud.forEachCellRange(lo, hi, [&](uint32_t begin, uint32_t end) {
     for (auto& d : gather_) {
       if (d.size() < count + (end - begin)) d.resize(std::max<size_t>(2 * d.size(), count + (end - begin)));
     }
-    for (uint32_t i = begin; i < end; ++i, ++count) {
-      rotate(rt, x[i], y[i], z[i], gather_[0][count], gather_[1][count], gather_[2][count]);
-      gather_[3][count] = normalAlongGy(rt, nx[i], ny[i], nz[i]);
-    }
+    rotateInto(cloud, rt, begin, end, {gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data()},
+               count);
+    count += end - begin;
   });
   Accumulator acc;
   accumulate(count, gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data(), c, acc);
@@ -330,49 +354,66 @@ Features GraspEvaluator::evaluateDirect(const PoseOffset& s, const Eigen::Isomet
   return finish(acc, s, pose);
 }
 
-size_t GraspEvaluator::gatherView(const View& v, const float (&cmin)[3], const float (&cmax)[3]) {
-  // Every pose with c in [cmin, cmax] has its boxes in q within [box + cmin, box + cmax]: gather the grid rows under
-  // that, reading along Gx only the boxes that reach each row's (y, z) cells (fingers and space are thinner than the
+void GraspEvaluator::rowRanges(const View& v, const float (&cmin)[3], const float (&cmax)[3]) {
+  // Every pose with c in [cmin, cmax] has its boxes in q within [box + cmin, box + cmax]: the grid rows under that,
+  // reading along Gx only the boxes that reach each row's (y, z) cells (fingers and space are thinner than the
   // palm, so rows beside them stop at the palm front).
-  if (v.grid.empty()) return 0;
+  ranges_.clear();
+  if (v.grid.empty()) return;
   const CellGrid& g = v.grid;
   const Box& b = bounds_;
+  for (int a = 0; a < 3; ++a) {
+    if (b.max[a] + cmax[a] < g.origin[a] || b.min[a] + cmin[a] > g.origin[a] + g.dims[a] * g.cell) return;
+  }
+  // Cells each box can reach, per axis: a point inside a box lies in a cell between those of the box's shifted
+  // limits, because the grid's cell of a coordinate grows with it. (Palm, fingers, space: the target lies inside
+  // the space box.)
+  int cells[4][3][2];
+  for (int box = 0; box < 4; ++box) {
+    for (int a = 0; a < 3; ++a) {
+      cells[box][a][0] = g.cellOf(boxes_[box][2 * a] + cmin[a], a);
+      cells[box][a][1] = g.cellOf(boxes_[box][2 * a + 1] + cmax[a], a);
+    }
+  }
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
-    if (b.max[a] + cmax[a] < g.origin[a] || b.min[a] + cmin[a] > g.origin[a] + g.dims[a] * g.cell) return 0;
     lo[a] = g.cellOf(b.min[a] + cmin[a], a);
     hi[a] = g.cellOf(b.max[a] + cmax[a], a);
   }
-  size_t count = 0;
-  float* out[4] = {gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data()};
-  for (int k = lo[2]; k <= hi[2]; ++k) {
-    const float z0 = g.origin[2] + k * g.cell, z1 = z0 + g.cell;
-    int in_z = 0;
-    for (int box = 0; box < 4; ++box) {  // palm, fingers, space (the target lies inside the space box)
-      if (!(boxes_[box][5] + cmax[2] < z0 || boxes_[box][4] + cmin[2] > z1)) in_z |= 1 << box;
+  // First and last cell along Gx per set (mask) of the boxes that reach a row.
+  int x_cells[16][2];
+  for (int mask = 1; mask < 16; ++mask) {
+    x_cells[mask][0] = hi[0] + 1;
+    x_cells[mask][1] = lo[0] - 1;
+    for (int box = 0; box < 4; ++box) {
+      if (!(mask & (1 << box))) continue;
+      x_cells[mask][0] = std::min(x_cells[mask][0], cells[box][0][0]);
+      x_cells[mask][1] = std::max(x_cells[mask][1], cells[box][0][1]);
     }
+  }
+  for (int k = lo[2]; k <= hi[2]; ++k) {
+    int in_z = 0;
+    for (int box = 0; box < 4; ++box) in_z |= (cells[box][2][0] <= k && k <= cells[box][2][1]) << box;
     if (!in_z) continue;
     for (int j = lo[1]; j <= hi[1]; ++j) {
-      const float y0 = g.origin[1] + j * g.cell, y1 = y0 + g.cell;
-      float xmin = std::numeric_limits<float>::infinity(), xmax = -xmin;
-      for (int box = 0; box < 4; ++box) {
-        if (!(in_z & (1 << box)) || boxes_[box][3] + cmax[1] < y0 || boxes_[box][2] + cmin[1] > y1) continue;
-        xmin = std::min(xmin, boxes_[box][0]);
-        xmax = std::max(xmax, boxes_[box][1]);
-      }
-      if (xmin > xmax) continue;
-      const int x0 = std::max(lo[0], g.cellOf(xmin + cmin[0], 0));
-      const int x1 = std::min(hi[0], g.cellOf(xmax + cmax[0], 0));
-      if (x0 > x1) continue;
+      int in_row = 0;
+      for (int box = 0; box < 4; ++box) in_row |= (cells[box][1][0] <= j && j <= cells[box][1][1]) << box;
+      in_row &= in_z;
+      if (!in_row) continue;
+      const int x0 = x_cells[in_row][0], x1 = x_cells[in_row][1];
       const uint32_t begin = g.offset(x0, j, k), end = g.endOffset(x1, j, k);
-      // Short ranges: a plain loop beats four memmove calls.
-      for (int a = 0; a < 4; ++a) {
-        const float* src = v.data[a].data();
-        float* dst = out[a] + count;
-        for (uint32_t i = begin; i < end; ++i) *dst++ = src[i];
-      }
-      count += end - begin;
+      if (begin < end) ranges_.emplace_back(begin, end);
     }
+  }
+}
+
+size_t GraspEvaluator::gatherRanges(const View& v) {
+  size_t count = 0;
+  float* out[4] = {gather_[0].data(), gather_[1].data(), gather_[2].data(), gather_[3].data()};
+  for (const auto& r : ranges_) {
+    copyRange(r.first, r.second, v.data[0].data(), v.data[1].data(), v.data[2].data(), v.data[3].data(), out[0] + count,
+              out[1] + count, out[2] + count, out[3] + count);
+    count += r.second - r.first;
   }
   return count;
 }
@@ -421,8 +462,6 @@ void GraspEvaluator::evaluateSameYaw(const std::vector<PoseOffset>& poses, std::
   }
   if (!v) return;
   v->last_use = evaluations_;
-  // One gather under the union of the poses' boxes, then one kernel run per pose over it: each run still sums
-  // exactly the points in its own boxes, so the features are those of single evaluations.
   float cmin[3], cmax[3];
   for (int a = 0; a < 3; ++a) {
     cmin[a] = cmax[a] = c[0][a];
@@ -431,7 +470,12 @@ void GraspEvaluator::evaluateSameYaw(const std::vector<PoseOffset>& poses, std::
       cmax[a] = std::max(cmax[a], ck[a]);
     }
   }
-  const size_t count = gatherView(*v, cmin, cmax);
+  rowRanges(*v, cmin, cmax);
+  // One gather under the union of the poses' boxes, then one kernel run per pose over it: each run still sums
+  // exactly the points in its own boxes, so the features are those of single evaluations. (Running the kernel on
+  // the view's rows in place, without the copy, was slower even for one pose: rows of about 20 points leave the
+  // vectorised loop mostly in its scalar remainder.)
+  const size_t count = gatherRanges(*v);
   for (size_t k = 0; k < poses.size(); ++k) {
     Accumulator acc;
     const float ck[3] = {c[k][0], c[k][1], c[k][2]};

@@ -145,26 +145,52 @@ PoseMemo::Key PoseMemo::keyOf(const PoseOffset& s) {
           std::llround(s.translation.z() * 1e9), std::llround(s.yaw * 1e9)};
 }
 
+size_t PoseMemo::hashOf(const Key& k) {
+  // splitmix64's finaliser on a running combination: neighbouring lattice keys land far apart.
+  uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (long long v : k) {
+    h ^= static_cast<uint64_t>(v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+    h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+    h ^= h >> 31;
+  }
+  return static_cast<size_t>(h);
+}
+
+size_t PoseMemo::slotOf(const Key& k) const {
+  const size_t mask = slots_.size() - 1;
+  for (size_t i = hashOf(k) & mask;; i = (i + 1) & mask) {
+    if (slots_[i] < 0 || keys_[slots_[i]] == k) return i;
+  }
+}
+
+void PoseMemo::grow() {
+  slots_.assign(std::max<size_t>(4096, 2 * slots_.size()), -1);
+  for (size_t n = 0; n < keys_.size(); ++n) slots_[slotOf(keys_[n])] = static_cast<int32_t>(n);
+}
+
 const GraspResult* PoseMemo::find(const PoseOffset& s, bool count_revisit) {
-  auto found = results_.find(keyOf(s));
-  if (found == results_.end()) return nullptr;
+  if (slots_.empty()) return nullptr;
+  const int32_t n = slots_[slotOf(keyOf(s))];
+  if (n < 0) return nullptr;
   hits_ += count_revisit ? 1 : 0;
-  return &found->second;
+  return &results_[n];
 }
 
 const GraspResult& PoseMemo::put(const PoseOffset& s, const GraspResult& r) {
-  return results_.insert_or_assign(keyOf(s), r).first->second;
+  if (2 * (keys_.size() + 1) > slots_.size()) grow();
+  const Key k = keyOf(s);
+  int32_t& slot = slots_[slotOf(k)];
+  if (slot >= 0) return results_[slot] = r;
+  slot = static_cast<int32_t>(keys_.size());
+  keys_.push_back(k);
+  results_.push_back(r);
+  return results_.back();
 }
 
 const GraspResult& PoseMemo::get(GraspEvaluator& ev, const PoseOffset& s) {
   if (const GraspResult* r = find(s)) return *r;
   return put(s, evaluateResult(ev, s));
-}
-
-size_t PoseMemo::KeyHash::operator()(const Key& k) const {
-  size_t h = 0;
-  for (long long v : k) h = h * 1000003u ^ std::hash<long long>()(v);
-  return h;
 }
 
 bool descentStep(GraspEvaluator& ev, const SearchParams& params, GraspResult& current, PoseMemo& memo) {

@@ -144,7 +144,9 @@ pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl:
   }
   const pcl::PointCloud<pcl::PointXYZ>& cloud = *input;
   if (organised) {
-    pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+    // One estimator per thread, kept between calls: its integral images (several MB) are then reused instead of
+    // freshly mapped and page-faulted at every cloud (a fifth of the normals' time went to the kernel's page faults).
+    thread_local pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setNormalEstimationMethod(ne.AVERAGE_3D_GRADIENT);
     ne.setMaxDepthChangeFactor(params.normal_max_depth_change);
     ne.setNormalSmoothingSize(params.normal_smoothing_size);

@@ -289,3 +289,89 @@ TEST(Prepare, SampleSpacingAndStrideFollowTheCamera) {
   EXPECT_EQ(computeNormals(near, off)->width, 640u);
   EXPECT_EQ(sampleSpacing(pcl::PointCloud<pcl::PointXYZ>()), 0.f);
 }
+
+TEST(CellGrid, BuildIsAStableCountingSortOfItsCells) {
+  // Several sizes, clustered runs of one cell (as in a cloud sorted by another grid) and scattered points.
+  for (size_t n : {size_t{0}, size_t{1}, size_t{2}, size_t{7}, size_t{1000}, size_t{1001}}) {
+    std::vector<float> x(n), y(n), z(n);
+    for (size_t i = 0; i < n; ++i) {
+      const bool run = (i / 16) % 2 == 0;  // 16 points in one cell, then 16 scattered ones
+      x[i] = run ? 0.005f + 0.05f * (i / 32 % 4) : 0.0013f * (i * 37 % 101);
+      y[i] = run ? 0.005f : 0.0011f * (i * 53 % 97);
+      z[i] = run ? 0.015f : 0.0009f * (i * 71 % 89);
+    }
+    CellGrid grid;
+    std::vector<uint32_t> order;
+    grid.build(n, x.data(), y.data(), z.data(), 0.01f, 1u << 20, order);
+    ASSERT_EQ(order.size(), n);
+    if (n == 0) {
+      EXPECT_TRUE(grid.empty());
+      continue;
+    }
+    std::vector<bool> seen(n, false);
+    for (uint32_t i : order) {
+      ASSERT_LT(i, n);
+      EXPECT_FALSE(seen[i]) << "index " << i << " twice";
+      seen[i] = true;
+    }
+    // Every slot of cell (i, j, k) holds a point of that cell, in ascending input order (stable).
+    size_t slots = 0;
+    for (int k = 0; k < grid.dims[2]; ++k) {
+      for (int j = 0; j < grid.dims[1]; ++j) {
+        for (int i = 0; i < grid.dims[0]; ++i) {
+          const uint32_t begin = grid.offset(i, j, k), end = grid.endOffset(i, j, k);
+          ASSERT_LE(begin, end);
+          for (uint32_t s = begin; s < end; ++s) {
+            const uint32_t p = order[s];
+            EXPECT_EQ(grid.cellOf(x[p], 0), i);
+            EXPECT_EQ(grid.cellOf(y[p], 1), j);
+            EXPECT_EQ(grid.cellOf(z[p], 2), k);
+            if (s > begin) {
+              EXPECT_LT(order[s - 1], p) << "cell (" << i << ", " << j << ", " << k << ") not stable";
+            }
+          }
+          slots += end - begin;
+        }
+      }
+    }
+    EXPECT_EQ(slots, n);
+  }
+}
+
+TEST(PoseMemo, KeepsEveryResultThroughGrowthAndMeetsRoundedKeys) {
+  PoseMemo memo;
+  auto offset = [](int i) {
+    PoseOffset s;
+    s.translation = Eigen::Vector3d(0.002 * (i % 20), 0.002 * (i / 20 % 20), 0.002 * (i / 400));
+    s.yaw = 0.05 * (i % 7);
+    return s;
+  };
+  // More results than the first table holds (4096 slots, at most half full): the memo grows several times.
+  const int n = 10000;
+  const GraspResult* first = nullptr;
+  for (int i = 0; i < n; ++i) {
+    GraspResult r;
+    r.cost = i;
+    const GraspResult& stored = memo.put(offset(i), r);
+    if (i == 0) first = &stored;
+  }
+  EXPECT_EQ(first->cost, 0.0) << "a stored result moved when the memo grew";
+  for (int i = 0; i < n; ++i) {
+    // The same pose reached along another path: float rounding far below 1 nm.
+    PoseOffset s = offset(i);
+    s.translation.x() += 1e-12;
+    const GraspResult* r = memo.find(s);
+    ASSERT_NE(r, nullptr) << i;
+    EXPECT_EQ(r->cost, i);
+  }
+  EXPECT_EQ(memo.hits(), static_cast<size_t>(n));
+  PoseOffset absent = offset(3);
+  absent.translation.z() += 0.001;
+  EXPECT_EQ(memo.find(absent), nullptr);
+  // put() on a stored pose replaces its result.
+  GraspResult again;
+  again.cost = -1;
+  memo.put(offset(5), again);
+  EXPECT_EQ(memo.find(offset(5), false)->cost, -1.0);
+  EXPECT_EQ(memo.hits(), static_cast<size_t>(n));
+}

@@ -26,7 +26,7 @@ struct CellGrid {
 
   /**
    * @brief Builds the grid over @p n points (coordinate arrays @p x, @p y, @p z) with cells of @p cell_size, grown by
-   * doubling until the grid has at most @p max_cells cells. Fills @p order with the stable counting-sort
+   * doubling until the grid has at most @p max_cells (and 2^30) cells. Fills @p order with the stable counting-sort
    * permutation: order[slot] is the input index of the point stored at slot.
    */
   void build(size_t n, const float* x, const float* y, const float* z, float cell_size, size_t max_cells,

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace grasp_adjust {
@@ -146,9 +147,11 @@ class GraspEvaluator {
 
   /// R^T of @p pose (world_from_gripper) as floats, and c = R^T o.
   void rotationOf(const Eigen::Isometry3d& pose, float (&rt)[9], float (&c)[3]) const;
-  /// Gathers into gather_ the view's points under the model's boxes for every shift c in [cmin, cmax]; returns
-  /// their number.
-  size_t gatherView(const View& v, const float (&cmin)[3], const float (&cmax)[3]);
+  /// Fills ranges_ with the view's grid rows (slot ranges) under the model's boxes for every shift c in
+  /// [cmin, cmax].
+  void rowRanges(const View& v, const float (&cmin)[3], const float (&cmax)[3]);
+  /// Copies the view's points of ranges_ into gather_; returns their number.
+  size_t gatherRanges(const View& v);
   /// The view of @p yaw, built once the yaw has been asked for view_after times; nullptr before.
   View* viewToUse(double yaw, size_t poses);
   /// Builds (or rebuilds the least recently used) view for @p yaw.
@@ -167,9 +170,10 @@ class GraspEvaluator {
   Box bounds_;                // model_.bounds()
   bool finger_rows_ = false;  // fingers and space share x and z limits: the kernel's shortcut
   std::vector<View> views_;
-  std::array<std::vector<float>, 4> gather_;     // points under the model (evaluate) or being sorted (view build)
-  std::vector<uint32_t> order_;                  // scratch of the view build
-  std::unordered_map<double, size_t> yaw_uses_;  // evaluations per yaw without a view
+  std::array<std::vector<float>, 4> gather_;           // points under the model (evaluate) or being sorted (view build)
+  std::vector<uint32_t> order_;                        // scratch of the view build
+  std::vector<std::pair<uint32_t, uint32_t>> ranges_;  // scratch of evaluateSameYaw: view slots under the model
+  std::unordered_map<double, size_t> yaw_uses_;        // evaluations per yaw without a view
   size_t evaluations_ = 0;
   size_t views_built_ = 0;
   size_t last_visited_ = 0;

@@ -7,9 +7,10 @@
 #include "grasp_adjust/grasp_evaluator.h"
 
 #include <array>
+#include <cstdint>
+#include <deque>
 #include <functional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace grasp_adjust {
@@ -130,10 +131,15 @@ class PoseMemo {
  private:
   using Key = std::array<long long, 4>;
   static Key keyOf(const PoseOffset& s);
-  struct KeyHash {
-    size_t operator()(const Key& k) const;
-  };
-  std::unordered_map<Key, GraspResult, KeyHash> results_;
+  static size_t hashOf(const Key& k);
+  /// Slot of @p k in slots_: its entry, or the empty slot where it belongs.
+  size_t slotOf(const Key& k) const;
+  void grow();
+  // Open addressing over indices into results_ (a deque: put() does not move what find() returned). A global search
+  // stores about 2500 results; std::unordered_map's node per result and its rehashing cost 10 % of that search.
+  std::vector<int32_t> slots_;  // -1 or an index into keys_ and results_; size a power of two, at most half full
+  std::vector<Key> keys_;
+  std::deque<GraspResult> results_;
   size_t hits_ = 0;
 };
 
