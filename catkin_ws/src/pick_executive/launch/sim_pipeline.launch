@@ -20,8 +20,12 @@
   <arg name="fused_map" default="false"
        doc="also fuse the gripper and head clouds in grasp_adjust's cloud_fusion (OctoMap) and let grasp_adjust's own input (the tester's goals) be the map; the executive's pickups send their clouds in the goal (multi-view: Pickup views)"/>
 
+  <arg name="friction_anchors" default="true"
+       doc="the simulator's friction anchors on the fingertip pads (pr2_sim_bullet README, Physics); false to compare"/>
+
   <include file="$(find pr2_sim_bullet)/launch/sim.launch">
     <arg name="scene" value="$(arg scene)"/>
+    <arg name="friction_anchors" value="$(arg friction_anchors)"/>
     <arg name="manager" value="sim_manager"/>
     <arg name="camera_rate" value="$(arg camera_rate)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>

@@ -409,5 +409,30 @@ class ImageTest(unittest.TestCase):
                 self.assertGreater(os.path.getsize(path), 300)
 
 
+class RunnerOptionsTest(unittest.TestCase):
+    """The runner's command line (the script loaded as a module; main() is not run)."""
+
+    @classmethod
+    def setUpClass(cls):
+        import importlib.machinery
+        import importlib.util
+
+        path = os.path.join(HERE, "..", "scripts", "run_experiments")
+        loader = importlib.machinery.SourceFileLoader("run_experiments_script", path)
+        spec = importlib.util.spec_from_loader(loader.name, loader)
+        cls.runner = importlib.util.module_from_spec(spec)
+        loader.exec_module(cls.runner)
+
+    def test_launch_args(self):
+        parser = self.runner.build_parser()
+        args = parser.parse_args(["clutter", "--scenes", "d", "--launch-arg", "friction_anchors:=false",
+                                  "--launch-arg", "fused_map:=true"])
+        self.assertEqual(args.launch_arg, ["friction_anchors:=false", "fused_map:=true"])
+        self.assertEqual(parser.parse_args(["clutter", "--scenes", "d"]).launch_arg, [])
+        for bad in ("friction_anchors=false", ":=1", "scene:=x.yaml", "real_time_factor:=2"):
+            with self.assertRaises(SystemExit, msg=bad):
+                parser.parse_args(["clutter", "--scenes", "d", "--launch-arg", bad])
+
+
 if __name__ == "__main__":
     unittest.main()

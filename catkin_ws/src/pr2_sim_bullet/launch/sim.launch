@@ -12,6 +12,8 @@
   <arg name="headless" default="true"/>
   <arg name="home_clearance" default="0.18"
        doc="m, fingertips above the table at the hand's start (the paper's top pregrasp); higher for tall objects"/>
+  <arg name="friction_anchors" default="true"
+       doc="Bullet friction anchors on the fingertip pads (held objects do not creep down them); false to compare"/>
   <param name="/use_sim_time" value="true"/>
   <!-- 8 worker threads: the whole stack can share this manager, and the actions' clients block threads while they
        wait; with the default 4 the simulator's own services could starve. -->
@@ -27,5 +29,6 @@
     <param name="encoding" value="$(arg encoding)"/>
     <param name="projector_mode" value="$(arg projector_mode)"/>
     <param name="home_clearance" value="$(arg home_clearance)"/>
+    <param name="friction_anchors" value="$(arg friction_anchors)"/>
   </node>
 </launch>

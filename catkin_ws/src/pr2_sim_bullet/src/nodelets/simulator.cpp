@@ -118,7 +118,11 @@ Simulator::Simulator(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   }
   bayer_ = encoding == "bayer_bggr8";
 
-  world_ = std::make_unique<World>();
+  HandParams hand;
+  // Bullet friction anchors on the fingertip pads (on by default): without them a heavy object held off its centre
+  // creeps down the pads during a carry (README, "Physics"). A parameter so that experiments can compare both.
+  pnh_.param("friction_anchors", hand.friction_anchors, hand.friction_anchors);
+  world_ = std::make_unique<World>(WorldParams(), hand);
   try {
     scene_ = loadSceneFile(scene_path);
   } catch (const SceneError& e) {
