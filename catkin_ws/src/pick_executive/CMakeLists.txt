@@ -29,7 +29,8 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${PCL_I
 
 # ROS-free core: pregrasps, back-off, hold verdict, tabletop clusters for the AUTO pregrasp.
 add_library(pick_executive_core src/pick_core.cpp src/tabletop.cpp)
-target_link_libraries(pick_executive_core ${PCL_LIBRARIES})
+# grasp_adjust: its ROS-free core only (the gripper box model the tabletop code poses).
+target_link_libraries(pick_executive_core ${PCL_LIBRARIES} ${grasp_adjust_LIBRARIES})
 
 # ROS layer.
 add_library(pick_executive_nodelets src/nodelets/pick_executive.cpp src/nodelets/pick_executive_nodelet.cpp)

@@ -76,6 +76,13 @@ std::vector<TabletopCluster> segmentTabletop(const pcl::PointCloud<pcl::PointXYZ
       lo = std::min(lo, s), hi = std::max(hi, s);
     }
     c.width = hi - lo;
+    const Eigen::Vector2d major(-c.minor_axis.y(), c.minor_axis.x());
+    lo = 1e9, hi = -1e9;
+    for (int i : idx.indices) {
+      const double s = major.dot(filtered->points[i].getVector3fMap().head<2>().cast<double>());
+      lo = std::min(lo, s), hi = std::max(hi, s);
+    }
+    c.length = hi - lo;
     out.push_back(c);
   }
   std::sort(out.begin(), out.end(), [&ws](const TabletopCluster& a, const TabletopCluster& b) {
@@ -93,6 +100,52 @@ Eigen::Isometry3d pregraspAbove(const TabletopCluster& cluster, const Workspace&
   const double tips_z = std::max(cluster.max.z() - depth, ws.table_height + min_above_table);
   const Eigen::Vector3d grasp_tips(cluster.centroid.x(), cluster.centroid.y(), tips_z);
   return backOff(poseFrom(grasp_tips - ws.fingertip_offset * gx, gx, gy), backoff);
+}
+
+size_t pointsInDescent(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Isometry3d& pregrasp,
+                       const std::vector<grasp_adjust::Box>& hand, double margin) {
+  const Eigen::Isometry3f g_from_world = pregrasp.inverse().cast<float>();
+  const float m = static_cast<float>(margin);
+  size_t n = 0;
+  for (const auto& p : cloud) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const Eigen::Vector3f g = g_from_world * p.getVector3fMap();
+    for (const grasp_adjust::Box& b : hand) {
+      // Above the box bottom (Gx points down) and within its outline across the descent, grown by the margin.
+      if (g.x() <= b.max.x() + m && g.y() >= b.min.y() - m && g.y() <= b.max.y() + m && g.z() >= b.min.z() - m &&
+          g.z() <= b.max.z() + m) {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+ClearPregrasp clearPregraspAbove(const TabletopCluster& cluster, const pcl::PointCloud<pcl::PointXYZ>& obstacles,
+                                 const Workspace& ws, double backoff, double depth,
+                                 const std::vector<grasp_adjust::Box>& hand, double margin, double max_opening,
+                                 size_t max_points) {
+  const Eigen::Isometry3d first = pregraspAbove(cluster, ws, backoff, depth);
+  ClearPregrasp best;
+  bool have = false;
+  for (const double turn : {0.0, M_PI / 2, M_PI / 4, -M_PI / 4}) {
+    const double across = std::abs(std::cos(turn)) * cluster.width + std::abs(std::sin(turn)) * cluster.length;
+    if (turn != 0.0 && across + 2 * margin > max_opening) continue;
+    // Gx is vertical, so turning about the vertical through the pregrasp's origin keeps the fingertips' point.
+    Eigen::Isometry3d pose = first;
+    pose.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * first.linear();
+    const size_t blocking = pointsInDescent(obstacles, pose, hand, margin);
+    if (turn == 0.0) best.blocking_first = blocking;
+    if (!have || blocking < best.blocking) {
+      best.pose = pose;
+      best.turn = turn;
+      best.blocking = blocking;
+      have = true;
+    }
+    if (blocking <= max_points) break;
+  }
+  return best;
 }
 
 }  // namespace pick_executive

@@ -84,6 +84,85 @@ TEST(Tabletop, PregraspAboveLowObjectReachesItsHeight) {
   EXPECT_NEAR(fixed_tips.z(), 0.83, 1e-6);
 }
 
+/// The PR2 hand's palm and fingers (grasp_adjust's default box model).
+std::vector<grasp_adjust::Box> handBoxes() {
+  const grasp_adjust::GripperModel model;
+  return {model.box(grasp_adjust::BoxId::kPalm), model.box(grasp_adjust::BoxId::kLeftFinger),
+          model.box(grasp_adjust::BoxId::kRightFinger)};
+}
+
+TEST(Tabletop, PointsInDescentCountsWhatLiesInOrAboveTheHand) {
+  Workspace ws;
+  pcl::PointCloud<pcl::PointXYZ> cloud = table();
+  addBox(cloud, 0.55, 0.0, 0.06, 0.04, 0.10, 0.0);  // the target: 4 cm wide along y (its minor axis)
+  const auto clusters = segmentTabletop(cloud, ws, TabletopParams());
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_NEAR(clusters[0].width, 0.04, 0.005);
+  EXPECT_NEAR(clusters[0].length, 0.06, 0.005);
+  const Eigen::Isometry3d pre = pregraspAbove(clusters[0], ws, 0.10, 0.03);
+  // The target itself lies below the hand at its pregrasp (fingertips 7 cm above its top), the table too.
+  EXPECT_EQ(pointsInDescent(cloud, pre, handBoxes(), 0.01), 0u);
+  pcl::PointCloud<pcl::PointXYZ> probes;
+  probes.push_back(pcl::PointXYZ(0.55, 0.06, 0.95));     // beside the target under the left finger's column
+  probes.push_back(pcl::PointXYZ(0.55, -0.07, 1.40));    // far above the right finger: the hand comes down there
+  probes.push_back(pcl::PointXYZ(0.55, 0.12, 0.95));     // beyond the fingers' outline and the margin
+  probes.push_back(pcl::PointXYZ(0.55, 0.06, 0.78));     // under the fingertips at the pregrasp
+  probes.push_back(pcl::PointXYZ(std::nanf(""), 0, 0));  // skipped
+  EXPECT_EQ(pointsInDescent(probes, pre, handBoxes(), 0.01), 2u);
+}
+
+TEST(Tabletop, ClearPregraspTurnsAwayFromATallNeighbour) {
+  Workspace ws;
+  const auto hand = handBoxes();
+  pcl::PointCloud<pcl::PointXYZ> cloud = table();
+  addBox(cloud, 0.55, 0.0, 0.06, 0.04, 0.10, 0.0);  // target, fingers close along y
+  const TabletopCluster target = segmentTabletop(cloud, ws, TabletopParams()).at(0);
+  // Alone: the plain AUTO pregrasp.
+  ClearPregrasp c = clearPregraspAbove(target, cloud, ws, 0.10, 0.03, hand, 0.01, 0.09, 0);
+  EXPECT_EQ(c.turn, 0.0);
+  EXPECT_EQ(c.blocking, 0u);
+  EXPECT_TRUE(c.pose.isApprox(pregraspAbove(target, ws, 0.10, 0.03)));
+  // A 25 cm bottle 8 cm beside it along the fingers' direction stands under the right finger's column: turned 90 deg,
+  // the palm lies along the target's 6 cm side and the bottle is clear.
+  pcl::PointCloud<pcl::PointXYZ> with_bottle = cloud;
+  addBox(with_bottle, 0.55, -0.08, 0.05, 0.05, 0.25, 0.0);
+  c = clearPregraspAbove(target, with_bottle, ws, 0.10, 0.03, hand, 0.01, 0.09, 0);
+  EXPECT_GT(c.blocking_first, 20u);
+  EXPECT_NEAR(c.turn, M_PI / 2, 1e-12);
+  EXPECT_EQ(c.blocking, 0u);
+  EXPECT_NEAR(c.pose.linear().col(0).z(), -1.0, 1e-9);  // still straight down, over the same point
+  EXPECT_TRUE(c.pose.translation().isApprox(pregraspAbove(target, ws, 0.10, 0.03).translation()));
+  EXPECT_NEAR(std::abs(c.pose.linear().col(1).x()), 1.0, 1e-6);  // fingers now close along x, across the 6 cm
+  // A target 10 cm long cannot be grasped across its length (9 cm opening) nor turned 45 deg (10 cm across then):
+  // it keeps the plain pregrasp, blocked or not.
+  pcl::PointCloud<pcl::PointXYZ> long_cloud = table();
+  addBox(long_cloud, 0.55, 0.0, 0.10, 0.04, 0.10, 0.0);
+  const TabletopCluster long_target = segmentTabletop(long_cloud, ws, TabletopParams()).at(0);
+  addBox(long_cloud, 0.55, -0.08, 0.05, 0.05, 0.25, 0.0);
+  c = clearPregraspAbove(long_target, long_cloud, ws, 0.10, 0.03, hand, 0.01, 0.09, 0);
+  EXPECT_EQ(c.turn, 0.0);
+  EXPECT_GT(c.blocking, 0u);
+  EXPECT_EQ(c.blocking, c.blocking_first);
+  // A 3 cm square target can turn 45 deg too; boxed in on all four sides, it gets the turn (of the four) with the
+  // fewest points in the way.
+  pcl::PointCloud<pcl::PointXYZ> boxed_in = table();
+  addBox(boxed_in, 0.55, 0.0, 0.03, 0.03, 0.10, 0.0);
+  const TabletopCluster small = segmentTabletop(boxed_in, ws, TabletopParams()).at(0);
+  addBox(boxed_in, 0.55, -0.08, 0.05, 0.05, 0.25, 0.0);
+  addBox(boxed_in, 0.55, 0.08, 0.05, 0.05, 0.25, 0.0);
+  addBox(boxed_in, 0.63, 0.0, 0.05, 0.05, 0.25, 0.0);
+  addBox(boxed_in, 0.47, 0.0, 0.05, 0.05, 0.25, 0.0);
+  c = clearPregraspAbove(small, boxed_in, ws, 0.10, 0.03, hand, 0.01, 0.09, 0);
+  size_t fewest = std::numeric_limits<size_t>::max();
+  for (const double turn : {0.0, M_PI / 2, M_PI / 4, -M_PI / 4}) {
+    Eigen::Isometry3d pose = pregraspAbove(small, ws, 0.10, 0.03);
+    pose.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * pose.linear();
+    fewest = std::min(fewest, pointsInDescent(boxed_in, pose, hand, 0.01));
+  }
+  EXPECT_GT(c.blocking_first, 0u);
+  EXPECT_EQ(c.blocking, fewest);
+}
+
 TEST(Tabletop, ParamsValidate) {
   EXPECT_TRUE(TabletopParams().validate().empty());
   TabletopParams p;

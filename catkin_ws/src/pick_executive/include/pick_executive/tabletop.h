@@ -7,6 +7,8 @@
 
 #include "pick_executive/pick_core.h"
 
+#include <grasp_adjust/gripper_model.h>
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -24,6 +26,7 @@ struct TabletopCluster {
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
   Eigen::Vector2d minor_axis{0.0, 1.0};  ///< horizontal direction of least spread (unit): the fingers close along it
   double width = 0.0;                    ///< m, extent along minor_axis
+  double length = 0.0;                   ///< m, extent across minor_axis (horizontal)
   size_t points = 0;                     ///< after the voxel filter
 };
 
@@ -55,5 +58,34 @@ std::vector<TabletopCluster> segmentTabletop(const pcl::PointCloud<pcl::PointXYZ
  */
 Eigen::Isometry3d pregraspAbove(const TabletopCluster& cluster, const Workspace& ws, double backoff,
                                 double depth = 0.03, double min_above_table = 0.015);
+
+/**
+ * @brief Points of @p cloud (gravity-aligned frame) in the way of a hand coming straight down to the top pregrasp
+ * @p pregrasp: inside one of the boxes @p hand (frame G: palm and fingers) grown by @p margin, or anywhere above one
+ * (towards -Gx, where the hand comes from at carry height). Non-finite points are skipped.
+ */
+size_t pointsInDescent(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Isometry3d& pregrasp,
+                       const std::vector<grasp_adjust::Box>& hand, double margin);
+
+/// A top pregrasp chosen for a clear way down (clearPregraspAbove).
+struct ClearPregrasp {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  double turn = 0;            ///< rad about the vertical from pregraspAbove's (fingers across the minor axis)
+  size_t blocking = 0;        ///< pointsInDescent of the chosen pose
+  size_t blocking_first = 0;  ///< pointsInDescent of pregraspAbove's own pose
+};
+
+/**
+ * @brief pregraspAbove(), turned about the vertical when a neighbour stands in the hand's way down (ours: the
+ * fixed and the plain AUTO pregrasps came down on taller neighbours, a MOTION_BLOCKED at every try). Tries the
+ * turns 0, 90, 45 and -45 deg in that order, each only if the cluster's extent across the fingers (bounded by
+ * |cos| width + |sin| length) leaves @p margin on each side within @p max_opening (turn 0 always), and takes the
+ * first with at most @p max_points points of @p obstacles in its way (pointsInDescent with @p hand and @p margin),
+ * else the one with the fewest.
+ */
+ClearPregrasp clearPregraspAbove(const TabletopCluster& cluster, const pcl::PointCloud<pcl::PointXYZ>& obstacles,
+                                 const Workspace& ws, double backoff, double depth,
+                                 const std::vector<grasp_adjust::Box>& hand, double margin, double max_opening,
+                                 size_t max_points);
 
 }  // namespace pick_executive

@@ -158,14 +158,20 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("auto_min_points", tabletop_.min_points, tabletop_.min_points);
   pnh_.param("auto_grasp_depth", auto_depth_, auto_depth_);
   pnh_.param("auto_give_up", auto_give_up_, auto_give_up_);
+  pnh_.param("auto_clearance", auto_clearance_, auto_clearance_);
+  pnh_.param("auto_clearance_points", auto_clearance_points_, auto_clearance_points_);
   const std::string tt_error = tabletop_.validate();
-  if (!tt_error.empty() || half.size() != 2 || !(auto_depth_ >= 0) || auto_give_up_ < 1) {
+  if (!tt_error.empty() || half.size() != 2 || !(auto_depth_ >= 0) || auto_give_up_ < 1 ||
+      !(auto_clearance_ >= 0 && auto_clearance_ < 0.1) || auto_clearance_points_ < 0) {
     ROS_ERROR("pick_executive: %s; AUTO parameters back to their defaults",
-              tt_error.empty() ? "~auto_region_half_size needs 2 values, ~auto_grasp_depth >= 0, ~auto_give_up >= 1"
+              tt_error.empty() ? "~auto_region_half_size needs 2 values, ~auto_grasp_depth >= 0, ~auto_give_up >= 1, "
+                                 "~auto_clearance in [0, 0.1) m, ~auto_clearance_points >= 0"
                                : tt_error.c_str());
     tabletop_ = TabletopParams();
     auto_depth_ = 0.03;
     auto_give_up_ = 2;
+    auto_clearance_ = 0.01;
+    auto_clearance_points_ = 5;
   }
   // Multi-view (issue 8): the map of a pickup's views and the hand filter applied to every view.
   pnh_.param("multi_view_arc", view_arc_, view_arc_);
@@ -612,13 +618,38 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::fromROSMsg(world, cloud);
   const std::vector<TabletopCluster> clusters = segmentTabletop(cloud, workspace_, tabletop_);
+  // What the hand may meet on its way down to a pregrasp: the objects (the heights segmentTabletop takes), without
+  // the hand's own points (it is in the head's view).
+  pcl::PointCloud<pcl::PointXYZ> obstacles;
+  for (const auto& p : cloud) {
+    const double h = p.z - workspace_.table_height;
+    if (h >= tabletop_.min_height && h <= tabletop_.max_height) obstacles.push_back(p);
+  }
+  try {
+    const Eigen::Isometry3f hand_from_frame =
+        tf2::transformToEigen(tf_buffer_->lookupTransform(hand_frame_, frame_, msg->header.stamp, ros::Duration(1.0)))
+            .cast<float>();
+    grasp_adjust::removeHandPoints(obstacles, hand_model_, hand_from_frame, static_cast<float>(hand_padding_));
+  } catch (const tf2::TransformException& ex) {
+    ROS_WARN_THROTTLE(5.0, "pick_executive: AUTO: hand not removed from the head cloud (%s)", ex.what());
+  }
+  const std::vector<grasp_adjust::Box> hand{hand_model_.box(grasp_adjust::BoxId::kPalm),
+                                            hand_model_.box(grasp_adjust::BoxId::kLeftFinger),
+                                            hand_model_.box(grasp_adjust::BoxId::kRightFinger)};
   for (const TabletopCluster& c : clusters) {
     const auto failed =
         std::find_if(auto_failures_.begin(), auto_failures_.end(), [&](const std::pair<Eigen::Vector3d, int>& f) {
           return (f.first.head<2>() - c.centroid.head<2>()).norm() < 0.04 && f.second >= auto_give_up_;
         });
     if (failed != auto_failures_.end()) continue;
-    *pregrasp = toMsg(pregraspAbove(c, workspace_, backoff_, auto_depth_), frame_);
+    const ClearPregrasp clear =
+        clearPregraspAbove(c, obstacles, workspace_, backoff_, auto_depth_, hand, auto_clearance_,
+                           hand_model_.maxOpening(), static_cast<size_t>(auto_clearance_points_));
+    if (clear.turn != 0.0 || clear.blocking > static_cast<size_t>(auto_clearance_points_)) {
+      ROS_INFO("pick_executive: AUTO: %zu head-cloud points in the hand's way down; turned %.0f deg: %zu",
+               clear.blocking_first, clear.turn * 180.0 / M_PI, clear.blocking);
+    }
+    *pregrasp = toMsg(clear.pose, frame_);
     pregrasp->header.stamp = ros::Time::now();
     auto_target_ = c.centroid;
     have_auto_target_ = true;

@@ -141,6 +141,10 @@ class PickExecutive {
   TabletopParams tabletop_;
   double auto_depth_ = 0.03;  ///< AUTO: grasp fingertips this far below the object's top (pregraspAbove)
   int auto_give_up_ = 2;      ///< AUTO in clear_table: an object failed this often is skipped
+  /// AUTO: m of clearance around the hand's palm and fingers on the way down to the pregrasp (clearPregraspAbove) ...
+  double auto_clearance_ = 0.01;
+  /// ... and head-cloud points tolerated in the way (stereo outliers) before the pregrasp is turned.
+  int auto_clearance_points_ = 5;
   /// AUTO targets of this clear_table run and how often a pickup at each failed.
   std::vector<std::pair<Eigen::Vector3d, int>> auto_failures_;
   bool have_auto_target_ = false;
