@@ -617,21 +617,23 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
   }
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::fromROSMsg(world, cloud);
-  const std::vector<TabletopCluster> clusters = segmentTabletop(cloud, workspace_, tabletop_);
-  // What the hand may meet on its way down to a pregrasp: the objects (the heights segmentTabletop takes), without
-  // the hand's own points (it is in the head's view).
-  pcl::PointCloud<pcl::PointXYZ> obstacles;
-  for (const auto& p : cloud) {
-    const double h = p.z - workspace_.table_height;
-    if (h >= tabletop_.min_height && h <= tabletop_.max_height) obstacles.push_back(p);
-  }
+  // The hand is in the head's view: at carry height its fingertips hang 31 cm above the table, within the objects'
+  // heights, and were taken for an object (a 2 cm wide cluster of 40-60 points, aimed at in vain). Its own points go
+  // before the segmentation and before the clearance check below.
   try {
     const Eigen::Isometry3f hand_from_frame =
         tf2::transformToEigen(tf_buffer_->lookupTransform(hand_frame_, frame_, msg->header.stamp, ros::Duration(1.0)))
             .cast<float>();
-    grasp_adjust::removeHandPoints(obstacles, hand_model_, hand_from_frame, static_cast<float>(hand_padding_));
+    grasp_adjust::removeHandPoints(cloud, hand_model_, hand_from_frame, static_cast<float>(hand_padding_));
   } catch (const tf2::TransformException& ex) {
     ROS_WARN_THROTTLE(5.0, "pick_executive: AUTO: hand not removed from the head cloud (%s)", ex.what());
+  }
+  const std::vector<TabletopCluster> clusters = segmentTabletop(cloud, workspace_, tabletop_);
+  // What the hand may meet on its way down to a pregrasp: the objects (the heights segmentTabletop takes).
+  pcl::PointCloud<pcl::PointXYZ> obstacles;
+  for (const auto& p : cloud) {
+    const double h = p.z - workspace_.table_height;
+    if (h >= tabletop_.min_height && h <= tabletop_.max_height) obstacles.push_back(p);
   }
   const std::vector<grasp_adjust::Box> hand{hand_model_.box(grasp_adjust::BoxId::kPalm),
                                             hand_model_.box(grasp_adjust::BoxId::kLeftFinger),
