@@ -70,19 +70,16 @@ std::vector<TabletopCluster> segmentTabletop(const pcl::PointCloud<pcl::PointXYZ
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
     c.minor_axis = eig.eigenvectors().col(0).normalized();
-    double lo = 1e9, hi = -1e9;
-    for (int i : idx.indices) {
-      const double s = c.minor_axis.dot(filtered->points[i].getVector3fMap().head<2>().cast<double>());
-      lo = std::min(lo, s), hi = std::max(hi, s);
-    }
-    c.width = hi - lo;
+    // Extents along the minor axis (width) and across it (length), in one pass.
     const Eigen::Vector2d major(-c.minor_axis.y(), c.minor_axis.x());
-    lo = 1e9, hi = -1e9;
+    Eigen::Array2d lo = Eigen::Array2d::Constant(1e9), hi = -lo;
     for (int i : idx.indices) {
-      const double s = major.dot(filtered->points[i].getVector3fMap().head<2>().cast<double>());
-      lo = std::min(lo, s), hi = std::max(hi, s);
+      const Eigen::Vector2d q = filtered->points[i].getVector3fMap().head<2>().cast<double>();
+      const Eigen::Array2d s(c.minor_axis.dot(q), major.dot(q));
+      lo = lo.min(s), hi = hi.max(s);
     }
-    c.length = hi - lo;
+    c.width = hi[0] - lo[0];
+    c.length = hi[1] - lo[1];
     out.push_back(c);
   }
   std::sort(out.begin(), out.end(), [&ws](const TabletopCluster& a, const TabletopCluster& b) {
