@@ -18,10 +18,15 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> gridAxes(const Eigen::Isometry3d& in
 
 std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, const SearchParams& params) {
   std::vector<PoseOffset> out;
-  const double yaws[3] = {0.0, params.rotation_offset, -params.rotation_offset};
   if (mode == SearchMode::kSinglePose) {
     out.emplace_back();
     return out;
+  }
+  // The start yaws, moved into the allowed window; two that land on the same end are one start yaw.
+  std::vector<double> yaws;
+  for (const double yaw : {0.0, params.rotation_offset, -params.rotation_offset}) {
+    const double clamped = std::min(std::max(yaw, params.min_yaw), params.max_yaw);
+    if (std::find(yaws.begin(), yaws.end(), clamped) == yaws.end()) yaws.push_back(clamped);
   }
   if (mode == SearchMode::kLocal) {
     for (double yaw : yaws) {
@@ -118,6 +123,8 @@ std::string validate(const SearchParams& p) {
   if (!(std::abs(p.rotation_offset) <= M_PI)) return "rotation_offset must be in [-pi, pi]";
   if (p.coarse_steps < 0 || p.max_deep_steps < 0) return "step counts must not be negative";
   if (p.deep_candidates < 1) return "deep_candidates must be at least 1";
+  if (std::isnan(p.min_yaw) || std::isnan(p.max_yaw) || !(p.min_yaw <= p.max_yaw))
+    return "the yaw window [min_yaw, max_yaw] must not be empty";
   if (!(p.recentre_radius > 0 && p.recentre_radius < 1)) return "recentre_radius must be in (0, 1) m";
   if (!(p.recentre_depth > 0)) return "recentre_depth must be > 0 m";
   if (!(p.recentre_height >= 0)) return "recentre_height must be >= 0 m";
@@ -210,10 +217,13 @@ bool descentStep(GraspEvaluator& ev, const SearchParams& params, GraspResult& cu
         probe[p].yaw = std::nearbyint((probe[p].yaw + kProbes[p] * params.rotation_step) * 1e9) * 1e-9;
       }
     }
-    // The probes not seen before, scored together (translation probes share a yaw and one gather).
+    // The probes not seen before, scored together (translation probes share a yaw and one gather); a yaw outside
+    // the window is not a pose the search may take.
+    bool allowed[4];
     fresh.clear();
-    for (const PoseOffset& s : probe) {
-      if (!memo.find(s)) fresh.push_back(s);
+    for (int p = 0; p < 4; ++p) {
+      allowed[p] = params.yawAllowed(probe[p].yaw);
+      if (allowed[p] && !memo.find(probe[p])) fresh.push_back(probe[p]);
     }
     ev.evaluateSameYaw(fresh, features);
     for (size_t k = 0; k < fresh.size(); ++k) {
@@ -224,8 +234,9 @@ bool descentStep(GraspEvaluator& ev, const SearchParams& params, GraspResult& cu
       memo.put(fresh[k], r);
     }
     GraspResult best = current;
-    for (const PoseOffset& s : probe) {
-      const GraspResult& r = *memo.find(s, false);
+    for (int p = 0; p < 4; ++p) {
+      if (!allowed[p]) continue;
+      const GraspResult& r = *memo.find(probe[p], false);
       if (r.cost < best.cost - params.min_improvement) best = r;
     }
     if (best.cost < current.cost - params.min_improvement) {

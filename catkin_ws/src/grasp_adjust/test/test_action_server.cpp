@@ -161,6 +161,18 @@ TEST_F(ActionServerTest, BadInputIsReportedWithACode) {
   g = goal(7);
   r = send(client, g, actionlib::SimpleClientGoalState::ABORTED);
   EXPECT_EQ(r->error_code, AdjustGraspResult::INVALID_GOAL);
+  // An empty yaw window, and one reaching past a half turn.
+  g = goal(AdjustGraspGoal::LOCAL_SEARCH);
+  g.limit_yaw = true;
+  g.min_yaw = 0.2;
+  g.max_yaw = -0.2;
+  r = send(client, g, actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(r->error_code, AdjustGraspResult::INVALID_GOAL);
+  EXPECT_NE(r->error_message.find("yaw window"), std::string::npos);
+  g.min_yaw = -4.0;
+  g.max_yaw = 0.0;
+  r = send(client, g, actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(r->error_code, AdjustGraspResult::INVALID_GOAL);
   // A box far wider than the hand, filling the view: no pose has it between the fingers without collision.
   g = goal(AdjustGraspGoal::LOCAL_SEARCH);
   g.cloud = sceneCloud(0.5, 0.5);
@@ -170,6 +182,27 @@ TEST_F(ActionServerTest, BadInputIsReportedWithACode) {
   // The server still works afterwards.
   r = send(client, goal(AdjustGraspGoal::LOCAL_SEARCH), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_FALSE(r->grasps.empty());
+}
+
+TEST_F(ActionServerTest, YawWindowBoundsEveryResult) {
+  Client client("adjust_grasp", true);
+  AdjustGraspGoal g = goal(AdjustGraspGoal::GLOBAL_SEARCH);
+  g.limit_yaw = true;
+  g.min_yaw = 0.1;  // the intended yaw itself is outside: the search must turn at least this far
+  g.max_yaw = 0.3;
+  const auto r = send(client, g, actionlib::SimpleClientGoalState::SUCCEEDED);
+  ASSERT_FALSE(r->grasps.empty());
+  Eigen::Isometry3d intended;
+  tf2::fromMsg(g.intended_pose.pose, intended);
+  const Eigen::Vector3d gy0 = intended.linear().col(1);
+  for (const auto& c : r->grasps) {
+    Eigen::Isometry3d pose;
+    tf2::fromMsg(c.pose.pose, pose);
+    const Eigen::Vector3d gy = pose.linear().col(1);
+    const double yaw = std::atan2(gy0.x() * gy.y() - gy0.y() * gy.x(), gy0.dot(gy));  // about world z from intended
+    EXPECT_GE(yaw, 0.1 - 1e-6);
+    EXPECT_LE(yaw, 0.3 + 1e-6);
+  }
 }
 
 TEST_F(ActionServerTest, PreemptionIsHonouredQuickly) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 using namespace grasp_adjust;
 using grasp_adjust::testing::boxOnTable;
@@ -101,6 +102,41 @@ TEST(Search, TopGraspTurnsUntilFingersClearRotatedBox) {
   // alone, which point-count noise of the sampled cloud outweighs at the paper's weights (see README).
   EXPECT_LT(yawError(yawOfGy(best.pose), box_yaw), 16.0 * M_PI / 180.0)
       << "yaw " << yawOfGy(best.pose) * 180 / M_PI << " deg";
+}
+
+TEST(Search, YawWindowBoundsStartPosesAndDescent) {
+  const PoseFrame top(topGrasp({0, 0, 0.1}, 0), kPivotG);
+  SearchParams p;
+  p.min_yaw = -0.2;
+  p.max_yaw = 0.3;
+  EXPECT_TRUE(validate(p).empty());
+  std::vector<double> yaws;
+  for (const PoseOffset& s : startPoses(SearchMode::kLocal, top, p)) yaws.push_back(s.yaw);
+  EXPECT_EQ(yaws, (std::vector<double>{0.0, 0.3, -0.2}));  // +-45 deg moved to the window's ends
+  EXPECT_EQ(startPoses(SearchMode::kGlobal, top, p).size(), 75u);
+  p.max_yaw = -0.2;
+  EXPECT_EQ(startPoses(SearchMode::kLocal, top, p).size(), 1u);  // a window of one yaw: one start per position
+  p.max_yaw = -0.3;
+  EXPECT_FALSE(validate(p).empty());
+
+  // The box of TopGraspTurnsUntilFingersClearRotatedBox, turned 30 deg: unbounded, the search turns the hand to it;
+  // bounded to +-10 deg, no pose it takes lies outside, whatever that costs.
+  Scene scene;
+  const double box_yaw = 30.0 * M_PI / 180.0;
+  scene.shapes.push_back(boxOnTable(0.0, 0.0, box_yaw, Eigen::Vector3d(0.075, 0.12, 0.08)));
+  const Eigen::Isometry3d intended = topGrasp({0.0, 0.0, 0.07}, 0.0);
+  const SearchRun free_run = runSearch(scene, intended, SearchMode::kGlobal);
+  ASSERT_FALSE(free_run.outcome.results.empty());
+  ASSERT_GT(std::abs(free_run.outcome.results.front().offset.yaw), 0.2) << "the test needs a turn beyond the window";
+  SearchParams bounded;
+  bounded.min_yaw = -0.17;
+  bounded.max_yaw = 0.17;
+  const SearchRun run = runSearch(scene, intended, SearchMode::kGlobal, bounded);
+  for (const GraspResult& r : run.outcome.results) {
+    EXPECT_GE(r.offset.yaw, bounded.min_yaw - 1e-12);
+    EXPECT_LE(r.offset.yaw, bounded.max_yaw + 1e-12);
+    EXPECT_LE(yawError(yawOfGy(r.pose), 0.0), 0.17 + 1e-9);
+  }
 }
 
 TEST(Search, LocalSearchAlignsSideGraspToBoxRotated30Degrees) {

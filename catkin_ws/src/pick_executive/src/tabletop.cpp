@@ -145,4 +145,14 @@ ClearPregrasp clearPregraspAbove(const TabletopCluster& cluster, const pcl::Poin
   return best;
 }
 
+std::pair<double, double> squeezeYawWindow(const Eigen::Isometry3d& grasp, const Eigen::Vector3d& axis,
+                                           double max_angle) {
+  const Eigen::Vector3d gy = grasp.linear().col(1);
+  // Signed angle from the line to Gy about the vertical, folded into [-pi/2, pi/2]: Gy and -Gy close alike.
+  const double d =
+      std::remainder(std::atan2(axis.x() * gy.y() - axis.y() * gy.x(), axis.x() * gy.x() + axis.y() * gy.y()), M_PI);
+  // A search's yaw turns Gy by itself (R = Rz(yaw) R0): the angle becomes d + yaw.
+  return {-max_angle - d, max_angle - d};
+}
+
 }  // namespace pick_executive

@@ -175,3 +175,32 @@ TEST(Tabletop, ParamsValidate) {
   p.min_points = 0;
   EXPECT_FALSE(p.validate().empty());
 }
+
+TEST(Tabletop, SqueezeYawWindowKeepsGyNearTheAxisEitherWay) {
+  const Eigen::Vector3d axis(std::cos(0.3), std::sin(0.3), 0.0);  // the object's narrow side, 17 deg from world x
+  const double max_angle = M_PI / 6;
+  // Angle between a pose's Gy and the axis as a line (either sign).
+  const auto off = [&](const Eigen::Isometry3d& pose) {
+    const Eigen::Vector3d gy = pose.linear().col(1);
+    return std::acos(std::min(1.0, std::abs(gy.dot(axis)) / gy.head<2>().norm()));
+  };
+  for (const double gy_yaw : {0.3, 0.3 + 0.4, 0.3 - 1.2, 0.3 + M_PI - 0.2, 0.3 + 1.5}) {
+    // A top grasp (Gx down) whose Gy points at gy_yaw in the table plane.
+    const Eigen::Vector3d gx(0, 0, -1), gy(std::cos(gy_yaw), std::sin(gy_yaw), 0);
+    Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
+    grasp.linear() << gx, gy, gx.cross(gy);
+    const auto [lo, hi] = squeezeYawWindow(grasp, axis, max_angle);
+    EXPECT_NEAR(hi - lo, 2 * max_angle, 1e-12);
+    EXPECT_LE(std::abs(0.5 * (lo + hi)), M_PI / 2 + 1e-12) << "the nearer of Gy's two ways along the axis";
+    const auto turned = [&](double yaw) {
+      Eigen::Isometry3d t = grasp;
+      t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * grasp.linear();
+      return t;
+    };
+    EXPECT_NEAR(off(turned(lo)), max_angle, 1e-9) << "Gy at " << gy_yaw;
+    EXPECT_NEAR(off(turned(hi)), max_angle, 1e-9) << "Gy at " << gy_yaw;
+    EXPECT_NEAR(off(turned(0.5 * (lo + hi))), 0.0, 1e-7) << "Gy at " << gy_yaw;
+    // Zero (the grasp as it is) lies inside exactly when its Gy is already within the angle.
+    EXPECT_EQ(lo <= 0.0 && 0.0 <= hi, off(grasp) <= max_angle) << "Gy at " << gy_yaw;
+  }
+}

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,15 @@ struct SearchParams {
   /// Results closer than this (m and rad) to a better one are dropped as duplicates.
   double duplicate_translation = 0.002;
   double duplicate_yaw = 0.02;
+  /// Ours: the yaw offsets (rad, about the world vertical, from the intended pose) a search may reach, [min_yaw,
+  /// max_yaw]. Start yaws outside are moved to the nearer end and descent probes outside are not taken. The paper's
+  /// search is unbounded (the default); a caller that knows which way an object must be squeezed narrows it: a
+  /// lying bar squeezed 60 deg off its thin axis meets the pads at its corners and slides out along the pads
+  /// (measured on generated piles: the eraser, pushed 4 cm out of the fingers).
+  double min_yaw = -std::numeric_limits<double>::infinity();
+  double max_yaw = std::numeric_limits<double>::infinity();
+  /// True when @p yaw lies in [min_yaw, max_yaw].
+  bool yawAllowed(double yaw) const { return yaw >= min_yaw && yaw <= max_yaw; }
   /// Ours: a global search that finds nothing viable may run once more on a grid centred on the object nearest the
   /// intended pivot (recentredIntended). The paper's 5 x 5 grid of 3 cm cells reaches 6 cm along each axis, so an
   /// object 10 cm off a fixed pregrasp sits at the grid's rim, where every start pose collides with it.

@@ -123,7 +123,8 @@ void AdjustGraspServer::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
 
 AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& pose_msg,
                                               const sensor_msgs::PointCloud2& goal_cloud, SearchMode mode,
-                                              bool has_table, double table_height, const ProgressCallback& progress) {
+                                              bool has_table, double table_height, const ProgressCallback& progress,
+                                              double min_yaw, double max_yaw) {
   Job job;
   auto fail = [&job](int32_t code, const std::string& message) {
     job.code = code;
@@ -148,6 +149,14 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
   if (!pose_problem.empty()) return fail(AdjustGraspResult::INVALID_POSE, "intended pose: " + pose_problem);
   if (has_table && !std::isfinite(table_height))
     return fail(AdjustGraspResult::INVALID_GOAL, "table_height is not finite");
+  // Infinite ends are the unbounded search; finite ones must lie within a turn either way.
+  const auto bad_end = [](double yaw) { return std::isnan(yaw) || (std::isfinite(yaw) && std::abs(yaw) > M_PI); };
+  if (bad_end(min_yaw) || bad_end(max_yaw) || !(min_yaw <= max_yaw))
+    return fail(AdjustGraspResult::INVALID_GOAL, "yaw window [" + std::to_string(min_yaw) + ", " +
+                                                     std::to_string(max_yaw) +
+                                                     "] rad: need min_yaw <= max_yaw, both in [-pi, pi]");
+  search_params.min_yaw = min_yaw;
+  search_params.max_yaw = max_yaw;
 
   if (goal_cloud.width * goal_cloud.height > 0) {
     // The goal's cloud is only read here; an aliasing pointer with a no-op deleter avoids copying it.
@@ -291,8 +300,10 @@ void AdjustGraspServer::execute(const AdjustGraspGoalConstPtr& goal) {
     }
     return true;
   };
-  Job job = run(goal->intended_pose, goal->cloud, static_cast<SearchMode>(goal->mode), goal->has_table,
-                goal->table_height, progress);
+  const double inf = std::numeric_limits<double>::infinity();
+  Job job =
+      run(goal->intended_pose, goal->cloud, static_cast<SearchMode>(goal->mode), goal->has_table, goal->table_height,
+          progress, goal->limit_yaw ? goal->min_yaw : -inf, goal->limit_yaw ? goal->max_yaw : inf);
   const ros::Time stamp = ros::Time::now();
   result.error_code = job.code;
   result.error_message = job.message;

@@ -17,6 +17,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <limits>
 #include <memory>
 #include <mutex>
 
@@ -48,9 +49,12 @@ class AdjustGraspServer {
   void reconfigure(AdjustGraspConfig& config, uint32_t level);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
-  /// Validates input, transforms, prepares and searches. @p progress may be empty.
+  /// Validates input, transforms, prepares and searches. @p progress may be empty. The yaw window (rad) narrows
+  /// the node's SearchParams for this search only (AdjustGrasp.action's limit_yaw).
   Job run(const geometry_msgs::PoseStamped& pose, const sensor_msgs::PointCloud2& goal_cloud, SearchMode mode,
-          bool has_table, double table_height, const ProgressCallback& progress);
+          bool has_table, double table_height, const ProgressCallback& progress,
+          double min_yaw = -std::numeric_limits<double>::infinity(),
+          double max_yaw = std::numeric_limits<double>::infinity());
   void publishVisuals(const Job& job, const ros::Time& stamp);
 
   ros::NodeHandle nh_, pnh_;

@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pick_executive {
@@ -87,5 +88,15 @@ ClearPregrasp clearPregraspAbove(const TabletopCluster& cluster, const pcl::Poin
                                  const Workspace& ws, double backoff, double depth,
                                  const std::vector<grasp_adjust::Box>& hand, double margin, double max_opening,
                                  size_t max_points);
+
+/**
+ * @brief The yaw offsets [first, second] (rad, about the world vertical; AdjustGrasp.action's min_yaw and max_yaw)
+ * that keep the closing direction Gy of @p grasp within @p max_angle (rad, in [0, pi/2)) of the horizontal line
+ * @p axis, either way along it (the gripper is symmetric). Ours: an elongated object squeezed far off its narrow
+ * axis meets the pads with two corners and slides out along them, out of the 23 mm pads (the eraser of a generated
+ * pile, squeezed 56 deg off, went 4 cm out of the fingers).
+ */
+std::pair<double, double> squeezeYawWindow(const Eigen::Isometry3d& grasp, const Eigen::Vector3d& axis,
+                                           double max_angle);
 
 }  // namespace pick_executive

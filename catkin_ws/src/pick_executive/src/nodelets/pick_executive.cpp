@@ -160,18 +160,25 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("auto_give_up", auto_give_up_, auto_give_up_);
   pnh_.param("auto_clearance", auto_clearance_, auto_clearance_);
   pnh_.param("auto_clearance_points", auto_clearance_points_, auto_clearance_points_);
+  pnh_.param("auto_squeeze_elongation", auto_squeeze_elongation_, auto_squeeze_elongation_);
+  pnh_.param("auto_squeeze_max_angle", auto_squeeze_max_angle_, auto_squeeze_max_angle_);
   const std::string tt_error = tabletop_.validate();
   if (!tt_error.empty() || half.size() != 2 || !(auto_depth_ >= 0) || auto_give_up_ < 1 ||
-      !(auto_clearance_ >= 0 && auto_clearance_ < 0.1) || auto_clearance_points_ < 0) {
+      !(auto_clearance_ >= 0 && auto_clearance_ < 0.1) || auto_clearance_points_ < 0 ||
+      !(auto_squeeze_elongation_ >= 1) || !(auto_squeeze_max_angle_ > 0 && auto_squeeze_max_angle_ < M_PI / 2)) {
     ROS_ERROR("pick_executive: %s; AUTO parameters back to their defaults",
               tt_error.empty() ? "~auto_region_half_size needs 2 values, ~auto_grasp_depth >= 0, ~auto_give_up >= 1, "
-                                 "~auto_clearance in [0, 0.1) m, ~auto_clearance_points >= 0"
+                                 "~auto_clearance in [0, 0.1) m, ~auto_clearance_points >= 0, "
+                                 "~auto_squeeze_elongation >= 1 (inf: never bounded), "
+                                 "~auto_squeeze_max_angle in (0, pi/2) rad"
                                : tt_error.c_str());
     tabletop_ = TabletopParams();
     auto_depth_ = 0.03;
     auto_give_up_ = 2;
     auto_clearance_ = 0.01;
     auto_clearance_points_ = 5;
+    auto_squeeze_elongation_ = 1.5;
+    auto_squeeze_max_angle_ = M_PI / 6;
   }
   // Multi-view (issue 8): the map of a pickup's views and the hand filter applied to every view.
   pnh_.param("multi_view_arc", view_arc_, view_arc_);
@@ -456,11 +463,29 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   goal.table_height = workspace_.table_height;
   goal.max_results = 5;
   const std::string what = mode == grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH ? "GLOBAL_SEARCH" : "LOCAL_SEARCH";
+  // An elongated AUTO target is squeezed across its narrow side (squeezeYawWindow): the search stays within the
+  // angle of it, and only if nothing viable lies there does it run unbounded (the grasp it finds may still hold).
+  goal.limit_yaw = have_squeeze_axis_ && intended.header.frame_id == frame_;
+  if (goal.limit_yaw) {
+    const auto window = squeezeYawWindow(fromMsg(intended.pose), squeeze_axis_, auto_squeeze_max_angle_);
+    goal.min_yaw = window.first;
+    goal.max_yaw = window.second;
+  }
   adjust_client_->sendGoal(goal);
   Status s = waitDone(*adjust_client_, "adjust_grasp " + what, adjust_timeout_, PickupResult::NO_VIABLE_GRASP);
   if (!s.ok()) return s;
-  const auto r = adjust_client_->getResult();
+  auto r = adjust_client_->getResult();
   using AR = grasp_adjust::AdjustGraspResult;
+  if (goal.limit_yaw && r->error_code == AR::NO_VIABLE_GRASP) {
+    ROS_INFO(
+        "pick_executive: %s: no viable grasp within %.0f deg of the object's narrow axis (%s); searching unbounded",
+        what.c_str(), auto_squeeze_max_angle_ * 180.0 / M_PI, r->error_message.c_str());
+    goal.limit_yaw = false;
+    adjust_client_->sendGoal(goal);
+    s = waitDone(*adjust_client_, "adjust_grasp " + what, adjust_timeout_, PickupResult::NO_VIABLE_GRASP);
+    if (!s.ok()) return s;
+    r = adjust_client_->getResult();
+  }
   const std::string msg = "adjust_grasp " + what + ": code " + std::to_string(r->error_code) + ": " + r->error_message;
   switch (r->error_code) {
     case AR::SUCCESS:
@@ -581,6 +606,7 @@ void PickExecutive::execute(const PickupGoalConstPtr& goal) {
 }
 
 PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) {
+  have_squeeze_axis_ = false;  // only an AUTO pregrasp knows the object's narrow side
   if (goal.pregrasp == PickupGoal::TOP || goal.pregrasp == PickupGoal::SIDE) {
     const std::string e = workspace_.validate();
     if (!e.empty()) return {PickupResult::INVALID_GOAL, e};
@@ -655,9 +681,15 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
     pregrasp->header.stamp = ros::Time::now();
     auto_target_ = c.centroid;
     have_auto_target_ = true;
+    // A cluster wider than the opening is not squeezed across as a whole (two objects merged, or one too wide):
+    // its narrow axis says nothing of the part a grasp can hold.
+    have_squeeze_axis_ = c.length >= auto_squeeze_elongation_ * c.width && c.width <= hand_model_.maxOpening();
+    squeeze_axis_ = clear.pose.linear().col(1);
     ROS_INFO(
-        "pick_executive: AUTO: %zu objects on the table; aiming at (%.3f, %.3f, top %.3f), %zu points, %.3f m wide",
-        clusters.size(), c.centroid.x(), c.centroid.y(), c.max.z(), c.points, c.width);
+        "pick_executive: AUTO: %zu objects on the table; aiming at (%.3f, %.3f, top %.3f), %zu points, %.3f m wide, "
+        "%.3f m long%s",
+        clusters.size(), c.centroid.x(), c.centroid.y(), c.max.z(), c.points, c.width, c.length,
+        have_squeeze_axis_ ? ": squeezed across" : "");
     return {};
   }
   return {PickupResult::NOTHING_SEEN, "head cloud: " + std::to_string(cloud.size()) + " points, " +

@@ -26,6 +26,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <atomic>
+#include <cmath>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -149,6 +150,13 @@ class PickExecutive {
   std::vector<std::pair<Eigen::Vector3d, int>> auto_failures_;
   bool have_auto_target_ = false;
   Eigen::Vector3d auto_target_ = Eigen::Vector3d::Zero();
+  /// AUTO: a cluster at least this many times longer than wide must be squeezed across its narrow side: the
+  /// searches of its pickup keep Gy within ~auto_squeeze_max_angle of the AUTO pregrasp's (squeezeYawWindow) ...
+  double auto_squeeze_elongation_ = 1.5;
+  /// ... rad; 30 deg, about the friction cone of the pads on the household objects (friction 0.6: atan 0.6 = 31 deg).
+  double auto_squeeze_max_angle_ = M_PI / 6;
+  bool have_squeeze_axis_ = false;  ///< this pickup's searches are bounded to squeeze along squeeze_axis_
+  Eigen::Vector3d squeeze_axis_ = Eigen::Vector3d::UnitY();
   // Multi-view (config/pick_executive.yaml).
   double view_arc_ = 0.6;            ///< rad swept by the views (viewArc)
   bool view_head_ = true;            ///< the head cloud goes into the map first
