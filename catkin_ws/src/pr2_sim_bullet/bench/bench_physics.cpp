@@ -3,10 +3,12 @@
 // resident memory.
 #include "pr2_sim_bullet/renderer.h"
 #include "pr2_sim_bullet/scene_generator.h"
+#include "pr2_sim_bullet/stereo_rig.h"
 #include "pr2_sim_bullet/urdf_loader.h"
 #include "pr2_sim_bullet/world.h"
 
 #include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
 
 #include <cstdlib>
 #include <fstream>
@@ -57,41 +59,51 @@ void BM_PhysicsRealTimeFactor(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsRealTimeFactor)->Arg(20)->Unit(benchmark::kMillisecond);
 
-/// Both gripper cameras (WGE100 model, 30 mm baseline) with the projector on, 20 objects and the hand in view:
-/// one projector pass and two camera passes per pair, read back and remapped through the distortion.
+/// The gripper's stereo rig (WGE100 model, 30 mm baseline, the URDF's camera mount) at the paper's top pregrasp
+/// over the middle of 20 packed objects, with the projector on: one projector pass and two camera passes per pair,
+/// read back and remapped through the distortion. Arg 1: also the ground-truth depth images. Arg 2: also the raw
+/// sensor images (noise, quantisation, Bayer mosaic), as the simulator nodelet publishes them.
 void BM_StereoPairRender(benchmark::State& state) {
   World world;
-  world.setGripper(loadGripperUrdf(std::string(URDF_DIR) + "/pr2_gripper.urdf"),
-                   Eigen::Isometry3d(Eigen::Translation3d(0.2, 0.0, 0.95)));
+  // Fingers pointing down, fingertips 18 cm above the table top (0.75 m): frame G 0.186 m above them.
+  Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();
+  palm.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  palm.translation() = Eigen::Vector3d(0.6, 0.0, 0.75 + 0.18 + 0.186);
+  world.setGripper(loadGripperUrdf(std::string(URDF_DIR) + "/pr2_gripper.urdf"), palm);
   world.load(packedScene(static_cast<int>(state.range(0))));
   Renderer renderer;
-  const CameraModel camera = CameraModel::wge100Gripper();
-  // Looking forward and down at the table from above the palm.
-  Eigen::Isometry3d left = Eigen::Isometry3d::Identity();
-  left.linear() << 0, -0.7071, 0.7071, -1, 0, 0, 0, -0.7071, -0.7071;
-  left.translation() = Eigen::Vector3d(0.25, 0.015, 1.0);
-  const Eigen::Isometry3d right = left * Eigen::Translation3d(0.03, 0, 0);
-  ProjectorSpec projector;
-  projector.pose = left * Eigen::Translation3d(0.015, 0.02, 0);
-  const std::vector<VisualPart> parts = world.visuals();
+  StereoRig rig(renderer, CameraModel::wge100Gripper());
+  rig.setMode(ProjectorMode::kOn);
+  const bool depth = state.range(1) != 0, raw = state.range(2) != 0;
   for (auto _ : state) {
-    RenderOutput l = renderer.render(camera, left, parts, &projector);
-    RenderOutput r = renderer.render(camera, right, parts, &projector);
-    benchmark::DoNotOptimize(l.colour.data);
-    benchmark::DoNotOptimize(r.colour.data);
+    const StereoFrame frame = rig.capture(world, depth);
+    if (raw) {
+      const cv::Mat left = toRawImage(frame.left.colour, true, 2.0, static_cast<uint32_t>(frame.sequence * 2 + 1));
+      const cv::Mat right = toRawImage(frame.right.colour, true, 2.0, static_cast<uint32_t>(frame.sequence * 2 + 2));
+      benchmark::DoNotOptimize(left.data);
+      benchmark::DoNotOptimize(right.data);
+    }
+    benchmark::DoNotOptimize(frame.left.colour.data);
   }
-  state.counters["parts"] = static_cast<double>(parts.size());
+  state.counters["parts"] = static_cast<double>(world.visuals().size());
   state.counters["pairs_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["rss_MB"] = residentMegabytes();
 }
-BENCHMARK(BM_StereoPairRender)->Arg(20)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StereoPairRender)
+    ->ArgNames({"objects", "depth", "raw"})
+    ->Args({20, 0, 0})
+    ->Args({20, 1, 0})
+    ->Args({20, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // One core: llvmpipe would otherwise rasterise on every core of the machine.
+  // One core: llvmpipe would otherwise rasterise on every core of the machine, OpenCV remap on a thread pool.
   setenv("LP_NUM_THREADS", "1", 0);
+  cv::setNumThreads(0);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   return 0;

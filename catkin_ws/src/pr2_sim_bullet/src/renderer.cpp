@@ -29,14 +29,25 @@ uniform mat4 view;
 uniform mat4 projection;
 uniform mat3 normal_matrix;
 uniform vec3 size;
+uniform mat4 projector_view;
+uniform mat4 projector_projection;
 out vec3 world_position;
 out vec3 world_normal;
 out vec3 local_metres;
 out float eye_depth;
+out vec3 projector_eye;
+out vec4 projector_clip;
 void main() {
   vec4 w = model * vec4(position, 1.0);
   vec4 e = view * w;
   world_position = w.xyz;
+#ifdef PROJECTOR
+  // Linear in the world position, so the rasteriser's perspective-correct interpolation of these is exact: the
+  // fragment shader need not transform every pixel again.
+  vec4 pe = projector_view * w;
+  projector_eye = pe.xyz;
+  projector_clip = projector_projection * pe;
+#endif
   world_normal = normal_matrix * normal;
   local_metres = position * size;
   eye_depth = -e.z;
@@ -55,12 +66,12 @@ in vec3 world_position;
 in vec3 world_normal;
 in vec3 local_metres;
 in float eye_depth;
+in vec3 projector_eye;
+in vec4 projector_clip;
 uniform vec3 colour;
 uniform float seed;
 uniform vec3 light_direction;
 uniform float ambient;
-uniform mat4 projector_view;
-uniform mat4 projector_projection;
 uniform sampler2D projector_depth;
 uniform sampler2D projector_pattern;
 uniform float projector_brightness;
@@ -80,15 +91,16 @@ void main() {
   vec3 c = colour * texture_level * (ambient + (1.0 - ambient) * diffuse);
 #ifdef PROJECTOR
   {
-    vec4 pe = projector_view * vec4(world_position, 1.0);
-    float z = -pe.z;
-    vec4 pc = projector_projection * pe;
+    float z = -projector_eye.z;
+    vec4 pc = projector_clip;
     if (z > 0.0 && pc.w > 0.0) {
       vec2 uv = pc.xy / pc.w * 0.5 + 0.5;
       if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
-        float seen = texture(projector_depth, uv).r;
+        // The texel a NEAREST lookup would read, fetched directly (llvmpipe's filtered path is far longer).
+        ivec2 size = textureSize(projector_depth, 0);
+        float seen = texelFetch(projector_depth, min(ivec2(uv * vec2(size)), size - 1), 0).r;
         if (z <= seen + 0.001 + 0.004 * z) {
-          float d = length(pe.xyz);
+          float d = length(projector_eye);
           c += vec3(texture(projector_pattern, uv).r * projector_brightness * (0.09 / (d * d)) / 255.0);
         }
       }
@@ -143,8 +155,9 @@ void boxMesh(std::vector<float>& v, std::vector<GLuint>& idx) {
       Eigen::Vector3f n = Eigen::Vector3f::Zero();
       n[a] = s;
       Eigen::Vector3f du = Eigen::Vector3f::Zero(), dv = Eigen::Vector3f::Zero();
+      // du x dv along n: counter-clockwise seen from outside, so back faces can be culled.
       du[(a + 1) % 3] = 0.5f;
-      dv[(a + 2) % 3] = 0.5f;
+      dv[(a + 2) % 3] = 0.5f * s;
       appendQuad(v, idx, 0.5f * n, du, dv, n);
     }
   }
@@ -168,7 +181,11 @@ void cylinderMesh(std::vector<float>& v, std::vector<GLuint>& idx) {
       v.insert(v.end(), {0, 0, z, 0, 0, nz});
       v.insert(v.end(), {r * std::cos(a0), r * std::sin(a0), z, 0, 0, nz});
       v.insert(v.end(), {r * std::cos(a1), r * std::sin(a1), z, 0, 0, nz});
-      idx.insert(idx.end(), {c, c + 1, c + 2});
+      // Counter-clockwise seen from outside (back faces are culled).
+      if (z > 0)
+        idx.insert(idx.end(), {c, c + 1, c + 2});
+      else
+        idx.insert(idx.end(), {c, c + 2, c + 1});
     }
   }
 }
@@ -269,7 +286,12 @@ struct CameraMaps {
   int canvas_width = 0, canvas_height = 0;
   double canvas_cx = 0, canvas_cy = 0;
   cv::Mat map_x, map_y;
+  /// The same maps in OpenCV's fixed-point form (what remap converts float maps to on every call): bilinear, and
+  /// rounded to the nearest pixel for nearest-neighbour lookups.
+  cv::Mat linear_xy, linear_frac, nearest_xy;
   Target target;
+  GLuint depth_mask = 0;  ///< framebuffer of a depth buffer: 0 on the canvas pixels the maps never read, else 1
+  cv::Mat rgba, depth;    ///< read-back buffers of the canvas, kept between frames
 };
 
 bool sameParts(const std::vector<VisualPart>& a, const std::vector<VisualPart>& b) {
@@ -350,6 +372,12 @@ struct Renderer::Impl {
       glUniform3f(uniform("colour"), static_cast<float>(p.colour.x()), static_cast<float>(p.colour.y()),
                   static_cast<float>(p.colour.z()));
       glUniform1f(uniform("seed"), static_cast<float>(p.texture_seed % 9973));
+      // Our primitives are closed and wound counter-clockwise outside: their back faces are hidden, and culling
+      // them saves shading those drawn before the front faces. Meshes from files may be open or wound either way.
+      if (p.shape == ShapeType::kMesh)
+        glDisable(GL_CULL_FACE);
+      else
+        glEnable(GL_CULL_FACE);
       const Mesh& mesh = p.shape == ShapeType::kMesh ? meshOf(p) : meshes.at(p.shape);
       glBindVertexArray(mesh.vao);
       glDrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
@@ -390,8 +418,84 @@ struct Renderer::Impl {
         m.map_y.at<float>(v, u) = static_cast<float>(m.canvas_height - 1 - (fy * n.y() + m.canvas_cy));
       }
     }
+    cv::convertMaps(m.map_x, m.map_y, m.linear_xy, m.linear_frac, CV_16SC2, false);
+    cv::Mat unused;
+    cv::convertMaps(m.map_x, m.map_y, m.nearest_xy, unused, CV_16SC2, true);
     m.target = makeTarget(m.canvas_width, m.canvas_height);
+    m.depth_mask = makeDepthMask(m);
+    m.rgba.create(m.canvas_height, m.canvas_width, CV_8UC4);
+    m.depth.create(m.canvas_height, m.canvas_width, CV_32FC1);
     return cameras.emplace(key, std::move(m)).first->second;
+  }
+
+  /// The canvas pixels no distorted pixel reads (the corners and edges of the pincushion the camera's field makes on
+  /// the pinhole canvas, 15 % of it for the WGE100) set to the nearest depth: copied in place of clearing the
+  /// depth buffer, they make the rasteriser reject every fragment there before shading it.
+  GLuint makeDepthMask(const CameraMaps& m) {
+    const int w = m.canvas_width, h = m.canvas_height;
+    cv::Mat used(h, w, CV_8UC1, cv::Scalar(0));
+    for (int v = 0; v < m.map_x.rows; ++v) {
+      for (int u = 0; u < m.map_x.cols; ++u) {
+        // The 2 x 2 texels of a bilinear lookup (the nearest one is among them).
+        const int x0 = static_cast<int>(std::floor(m.map_x.at<float>(v, u)));
+        const int y0 = static_cast<int>(std::floor(m.map_y.at<float>(v, u)));
+        for (int y = std::max(0, y0); y <= std::min(h - 1, y0 + 1); ++y) {
+          for (int x = std::max(0, x0); x <= std::min(w - 1, x0 + 1); ++x) used.at<uint8_t>(y, x) = 1;
+        }
+      }
+    }
+    cv::dilate(used, used, cv::Mat());  // a pixel of margin
+    // One quad per run of unused pixels in a row, in normalised device coordinates on the near plane (z = -1).
+    std::vector<float> v;
+    std::vector<GLuint> idx;
+    for (int y = 0; y < h; ++y) {
+      const uint8_t* row = used.ptr<uint8_t>(y);
+      for (int x = 0; x < w;) {
+        if (row[x]) {
+          ++x;
+          continue;
+        }
+        int end = x;
+        while (end < w && !row[end]) ++end;
+        const float cx = (x + end) / static_cast<float>(w) - 1.f, cy = (2.f * y + 1.f) / h - 1.f;
+        appendQuad(v, idx, Eigen::Vector3f(cx, cy, -1.f), Eigen::Vector3f((end - x) / static_cast<float>(w), 0, 0),
+                   Eigen::Vector3f(0, 1.f / h, 0), Eigen::Vector3f::UnitZ());
+        x = end;
+      }
+    }
+    GLuint fbo = 0, buffer = 0;
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &buffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);  // as the target's, so it can be blitted
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, buffer);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("renderer: depth mask framebuffer is incomplete");
+    }
+    glViewport(0, 0, w, h);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    if (!idx.empty()) {
+      // The depth-only program with identity transforms draws the quads where they are given.
+      program = programs[kDepthOnly];
+      glUseProgram(program);
+      const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+      const Eigen::Matrix3f identity3 = Eigen::Matrix3f::Identity();
+      for (const char* name : {"model", "view", "projection"})
+        glUniformMatrix4fv(uniform(name), 1, GL_FALSE, identity.data());
+      glUniformMatrix3fv(uniform("normal_matrix"), 1, GL_FALSE, identity3.data());
+      glDisable(GL_CULL_FACE);
+      const Mesh quads = upload(v, idx);
+      glBindVertexArray(quads.vao);
+      glDrawElements(GL_TRIANGLES, quads.count, GL_UNSIGNED_INT, nullptr);
+      glBindVertexArray(0);
+      glDeleteVertexArrays(1, &quads.vao);
+      glDeleteBuffers(1, &quads.vbo);
+      glDeleteBuffers(1, &quads.ebo);
+    }
+    return fbo;
   }
 
   void makePattern(const ProjectorSpec& spec) {
@@ -438,7 +542,7 @@ Renderer::Renderer(const RenderParams& params) : impl_(std::make_unique<Impl>())
   }
   const char* defines[3] = {"#define DEPTH_ONLY\n", "", "#define PROJECTOR\n"};
   for (int k = 0; k < 3; ++k) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, "", kVertexShader);
+    const GLuint vs = compile(GL_VERTEX_SHADER, defines[k], kVertexShader);
     const GLuint fs = compile(GL_FRAGMENT_SHADER, defines[k], kFragmentShader);
     const GLuint prog = glCreateProgram();
     glAttachShader(prog, vs);
@@ -518,7 +622,7 @@ Renderer::~Renderer() {
 }
 
 RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d& world_from_optical,
-                              const std::vector<VisualPart>& parts, const ProjectorSpec* projector) {
+                              const std::vector<VisualPart>& parts, const ProjectorSpec* projector, bool with_depth) {
   Impl& r = *impl_;
   OSMesaMakeCurrent(r.context, r.dummy.data(), GL_UNSIGNED_BYTE, 16, 16);
   CameraMaps& maps = r.mapsFor(camera);
@@ -548,6 +652,9 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
     // The two cameras of a pair see the same projector pass: redraw it only when the projector or a part moved.
     if (!r.shadow_valid || !(r.shadow_pose.matrix() == projector->pose.matrix()) || !sameParts(r.shadow_parts, parts)) {
       glBindFramebuffer(GL_FRAMEBUFFER, pt.fbo);
+      // Only the linear depth is used from this pass.
+      const GLenum depth_only[2] = {GL_NONE, GL_COLOR_ATTACHMENT1};
+      glDrawBuffers(2, depth_only);
       glViewport(0, 0, pt.width, pt.height);
       const float far_depth[4] = {static_cast<float>(r.params.far * 10), 0, 0, 0};
       glClearBufferfv(GL_COLOR, 1, far_depth);
@@ -565,9 +672,15 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
   glViewport(0, 0, t.width, t.height);
   const float black[4] = {0, 0, 0, 1}, no_depth[4] = {0, 0, 0, 0};
+  // Without depth wanted, output 1 is not written at all (a third less memory traffic per fragment).
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, with_depth ? GLenum{GL_COLOR_ATTACHMENT1} : GLenum{GL_NONE}};
+  glDrawBuffers(2, buffers);
   glClearBufferfv(GL_COLOR, 0, black);
-  glClearBufferfv(GL_COLOR, 1, no_depth);
-  glClear(GL_DEPTH_BUFFER_BIT);
+  if (with_depth) glClearBufferfv(GL_COLOR, 1, no_depth);
+  // The depth buffer starts as the mask: pixels the maps never read are not shaded.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, maps.depth_mask);
+  glBlitFramebuffer(0, 0, t.width, t.height, 0, 0, t.width, t.height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
   use(projector ? Impl::kProjector : Impl::kPlain);
   if (projector) {
     glUniformMatrix4fv(r.uniform("projector_view"), 1, GL_FALSE, projector_view.data());
@@ -584,54 +697,55 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
       projectionOf(t.width, t.height, cal.K[0], cal.K[4], maps.canvas_cx, maps.canvas_cy, r.params.near, r.params.far);
   r.draw(parts, viewOf(world_from_optical), projection);
 
-  cv::Mat rgba(t.height, t.width, CV_8UC4), depth(t.height, t.width, CV_32FC1);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, t.width, t.height, GL_RED, GL_FLOAT, depth.data);
+  glReadPixels(0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, maps.rgba.data);
+  if (with_depth) {
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, t.width, t.height, GL_RED, GL_FLOAT, maps.depth.data);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   RenderOutput out;
   cv::Mat colour;
-  cv::remap(rgba, colour, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  cv::remap(maps.rgba, colour, maps.linear_xy, maps.linear_frac, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
   cv::cvtColor(colour, out.colour, cv::COLOR_RGBA2RGB);
+  if (!with_depth) return out;
   // Depth: interpolated on surfaces (exact for a plane to well under a micrometre), nearest across edges, where
   // interpolation would invent points between the two surfaces.
-  cv::Mat linear, nearest;
-  cv::remap(depth, linear, maps.map_x, maps.map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-  cv::remap(depth, nearest, maps.map_x, maps.map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT);
-  cv::Mat edge = cv::abs(linear - nearest) > 0.002f;
-  linear.copyTo(out.depth);
-  nearest.copyTo(out.depth, edge);
+  cv::Mat nearest;
+  cv::remap(maps.depth, out.depth, maps.linear_xy, maps.linear_frac, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  cv::remap(maps.depth, nearest, maps.nearest_xy, cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+  nearest.copyTo(out.depth, cv::abs(out.depth - nearest) > 0.002f);
   return out;
 }
 
 cv::Mat toRawImage(const cv::Mat& rgb, bool bayer, double noise_sd, uint32_t seed) {
   CV_Assert(rgb.type() == CV_8UC3);
-  cv::Mat noisy;
-  rgb.convertTo(noisy, CV_32FC3);
-  if (noise_sd > 0) {
-    cv::Mat noise(rgb.size(), CV_32FC3);
-    cv::RNG rng(seed);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, noise_sd);
-    noisy += noise;
-  }
-  cv::Mat quantised;
-  noisy.convertTo(quantised, CV_8UC3);  // rounds and saturates: the 8-bit sensor output
-  cv::Mat out(rgb.size(), CV_8UC1);
-  if (!bayer) {
-    cv::cvtColor(quantised, out, cv::COLOR_RGB2GRAY);
-    return out;
-  }
-  // BGGR: even rows B G B G ..., odd rows G R G R ...
-  for (int v = 0; v < out.rows; ++v) {
-    const cv::Vec3b* in = quantised.ptr<cv::Vec3b>(v);
-    uint8_t* o = out.ptr<uint8_t>(v);
-    for (int u = 0; u < out.cols; ++u) {
-      const int channel = (v % 2 == 0) ? (u % 2 == 0 ? 2 : 1) : (u % 2 == 0 ? 1 : 0);  // RGB index
-      o[u] = in[u][channel];
+  // What each photosite measures first (its colour filter's channel, or grey), then that value's noise: one noise
+  // draw per pixel instead of three.
+  cv::Mat clean(rgb.size(), CV_8UC1);
+  if (bayer) {
+    // BGGR: even rows B G B G ..., odd rows G R G R ... (RGB channel indices 2 1 / 1 0)
+    for (int v = 0; v < clean.rows; ++v) {
+      const uint8_t* in = rgb.ptr<uint8_t>(v);
+      uint8_t* o = clean.ptr<uint8_t>(v);
+      const int even = (v % 2 == 0) ? 2 : 1, odd = (v % 2 == 0) ? 1 : 0;
+      int u = 0;
+      for (; u + 1 < clean.cols; u += 2) {
+        o[u] = in[3 * u + even];
+        o[u + 1] = in[3 * u + 3 + odd];
+      }
+      if (u < clean.cols) o[u] = in[3 * u + even];
     }
+  } else {
+    cv::cvtColor(rgb, clean, cv::COLOR_RGB2GRAY);
   }
+  if (noise_sd <= 0) return clean;
+  cv::Mat noise(rgb.size(), CV_32FC1);
+  cv::RNG rng(seed);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, noise_sd);
+  cv::Mat out;
+  cv::add(clean, noise, out, cv::noArray(), CV_8U);  // rounds and saturates: the 8-bit sensor output
   return out;
 }
 

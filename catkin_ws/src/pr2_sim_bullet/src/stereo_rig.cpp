@@ -11,7 +11,7 @@ void StereoRig::setMode(ProjectorMode mode) {
   since_mode_ = 0;
 }
 
-StereoFrame StereoRig::capture(const World& world) {
+StereoFrame StereoRig::capture(const World& world, bool with_depth) {
   StereoFrame frame;
   frame.sequence = sequence_++;
   frame.projector_on = mode_ == ProjectorMode::kOn || (mode_ == ProjectorMode::kAlternate && since_mode_ % 2 == 0);
@@ -21,8 +21,8 @@ StereoFrame StereoRig::capture(const World& world) {
   ProjectorSpec lit = projector_;
   lit.pose = world.gripperFramePose(frames_.projector);
   const ProjectorSpec* p = frame.projector_on ? &lit : nullptr;
-  frame.left = renderer_.render(camera_, world.gripperFramePose(frames_.left), parts, p);
-  frame.right = renderer_.render(camera_, world.gripperFramePose(frames_.right), parts, p);
+  frame.left = renderer_.render(camera_, world.gripperFramePose(frames_.left), parts, p, with_depth);
+  frame.right = renderer_.render(camera_, world.gripperFramePose(frames_.right), parts, p, with_depth);
   return frame;
 }
 

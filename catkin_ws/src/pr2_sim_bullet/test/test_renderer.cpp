@@ -65,29 +65,57 @@ TEST(Renderer, DepthEqualsBulletRayCasts) {
   world.load(parseScene(kScene, "render.yaml"));
   Renderer renderer;
   const CameraModel camera = CameraModel::wge100Gripper();
-  const Eigen::Isometry3d optical = opticalFrameLookingAt({0.22, 0.0, 0.98}, {0.47, 0.0, 0.77});
-  const RenderOutput out = renderer.render(camera, optical, world.visuals());
-  ASSERT_EQ(out.depth.cols, 640);
-  ASSERT_EQ(out.depth.rows, 480);
-  int compared = 0, near_range = 0;
+  // From both sides, so every face direction of the objects is seen (back faces are culled: a wrongly wound face
+  // would be missing from one of the views).
   double worst = 0;
-  for (int v = 4; v < 476; v += 6) {
-    for (int u = 4; u < 636; u += 6) {
-      const float d = out.depth.at<float>(v, u);
-      if (!(d >= 0.1f && d <= 0.6f) || nearEdge(out.depth, u, v, 0.0003f)) continue;
-      Eigen::Vector3d hit;
-      const Eigen::Vector3d dir = pixelRay(camera, optical, u, v);
-      ASSERT_TRUE(world.rayCast(optical.translation(), optical.translation() + 2.0 * dir, hit)) << u << " " << v;
-      const double z = (optical.inverse() * hit).z();
-      worst = std::max(worst, std::abs(z - d));
-      EXPECT_NEAR(z, d, 0.0005) << "pixel " << u << ", " << v;
-      ++compared;
-      near_range += d < 0.3f;
+  for (const Eigen::Isometry3d& optical : {opticalFrameLookingAt({0.22, 0.0, 0.98}, {0.47, 0.0, 0.77}),
+                                           opticalFrameLookingAt({0.72, 0.05, 0.96}, {0.45, 0.0, 0.77})}) {
+    const RenderOutput out = renderer.render(camera, optical, world.visuals());
+    ASSERT_EQ(out.depth.cols, 640);
+    ASSERT_EQ(out.depth.rows, 480);
+    int compared = 0, near_range = 0;
+    for (int v = 4; v < 476; v += 6) {
+      for (int u = 4; u < 636; u += 6) {
+        const float d = out.depth.at<float>(v, u);
+        if (!(d >= 0.1f && d <= 0.6f) || nearEdge(out.depth, u, v, 0.0003f)) continue;
+        Eigen::Vector3d hit;
+        const Eigen::Vector3d dir = pixelRay(camera, optical, u, v);
+        ASSERT_TRUE(world.rayCast(optical.translation(), optical.translation() + 2.0 * dir, hit)) << u << " " << v;
+        const double z = (optical.inverse() * hit).z();
+        worst = std::max(worst, std::abs(z - d));
+        EXPECT_NEAR(z, d, 0.0005) << "pixel " << u << ", " << v;
+        ++compared;
+        near_range += d < 0.3f;
+      }
     }
+    EXPECT_GT(compared, 2000);
+    EXPECT_GT(near_range, 100) << "the near field should be in the comparison";
   }
-  EXPECT_GT(compared, 2000);
-  EXPECT_GT(near_range, 100) << "the near field should be in the comparison";
   RecordProperty("worst_depth_error_um", static_cast<int>(worst * 1e6));
+}
+
+TEST(Renderer, EveryPixelOfTheDistortedFieldIsDrawn) {
+  // Looking down at the bare end of the table from 0.15 m: it fills the whole field, so every pixel, the corners and
+  // edges of the distorted image included, must see it (the depth mask may hide only canvas pixels no pixel reads).
+  World world;
+  world.load(parseScene(kScene, "render.yaml"));
+  Renderer renderer;
+  const CameraModel camera = CameraModel::wge100Gripper();
+  const Eigen::Isometry3d optical = opticalFrameLookingAt({0.8, -0.15, 0.9}, {0.81, -0.15, 0.75});
+  for (bool projector_on : {false, true}) {
+    ProjectorSpec projector;
+    projector.pose = optical;
+    const RenderOutput out = renderer.render(camera, optical, world.visuals(), projector_on ? &projector : nullptr);
+    cv::Mat grey;
+    cv::cvtColor(out.colour, grey, cv::COLOR_RGB2GRAY);
+    EXPECT_EQ(cv::countNonZero(out.depth > 0.14f), 640 * 480);
+    EXPECT_EQ(cv::countNonZero(grey), 640 * 480);
+    // Without depth wanted, the same image and no depth.
+    const RenderOutput image_only =
+        renderer.render(camera, optical, world.visuals(), projector_on ? &projector : nullptr, false);
+    EXPECT_TRUE(image_only.depth.empty());
+    EXPECT_EQ(cv::norm(image_only.colour, out.colour, cv::NORM_INF), 0);
+  }
 }
 
 TEST(Renderer, MeshObjectsRenderAndCollideAsTheirHull) {
@@ -187,6 +215,31 @@ TEST(Renderer, TexturedSurfacesAndRawBayerImages) {
   EXPECT_EQ(noisy.type(), CV_8UC1);
   EXPECT_FALSE(cv::countNonZero(noisy != toRawImage(out.colour, false, 0.0, 3)) == 0) << "noise is added";
   EXPECT_EQ(cv::countNonZero(noisy != toRawImage(out.colour, false, 2.0, 3)), 0) << "seeded";
+}
+
+TEST(Renderer, RawImagesCarryEachSitesChannelAndTheSensorNoise) {
+  // Odd width: the last column of a row is its even site's channel.
+  cv::Mat rgb(4, 5, CV_8UC3);
+  for (int v = 0; v < rgb.rows; ++v) {
+    for (int u = 0; u < rgb.cols; ++u) rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(10 * u + v, 100 + 10 * u + v, 200 + u + v);
+  }
+  const cv::Mat raw = toRawImage(rgb, true, 0.0, 1);
+  for (int v = 0; v < rgb.rows; ++v) {
+    for (int u = 0; u < rgb.cols; ++u) {
+      const int channel = v % 2 == 0 ? (u % 2 == 0 ? 2 : 1) : (u % 2 == 0 ? 1 : 0);  // BGGR, RGB indices
+      EXPECT_EQ(raw.at<uint8_t>(v, u), rgb.at<cv::Vec3b>(v, u)[channel]) << "site " << u << ", " << v;
+    }
+  }
+  // The noise: zero mean, the requested standard deviation on every site, in both encodings.
+  const cv::Mat flat(300, 300, CV_8UC3, cv::Scalar(100, 120, 140));
+  for (bool bayer : {true, false}) {
+    cv::Mat diff;
+    cv::subtract(toRawImage(flat, bayer, 2.0, 5), toRawImage(flat, bayer, 0.0, 5), diff, cv::noArray(), CV_32F);
+    cv::Scalar mean, sd;
+    cv::meanStdDev(diff, mean, sd);
+    EXPECT_NEAR(mean[0], 0.0, 0.05) << (bayer ? "bayer" : "mono");
+    EXPECT_NEAR(sd[0], 2.0, 0.1) << (bayer ? "bayer" : "mono");
+  }
 }
 
 TEST(StereoRig, AlternateModeLightsEveryOtherPairAndTheCamerasSeeTheFingertips) {

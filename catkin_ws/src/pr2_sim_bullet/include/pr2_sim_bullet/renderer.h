@@ -38,7 +38,8 @@ struct RenderParams {
 /// One camera image.
 struct RenderOutput {
   cv::Mat colour;  ///< CV_8UC3, RGB, distorted like the camera
-  cv::Mat depth;   ///< CV_32FC1, m along the optical axis (0 where nothing is seen), same pixels as colour
+  cv::Mat depth;   ///< CV_32FC1, m along the optical axis (0 where nothing is seen), same pixels as colour; empty
+                   ///< when the render was asked for no depth
 };
 
 /**
@@ -57,17 +58,20 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// Renders the camera at @p world_from_optical (x right, y down, z forward). With @p projector the dot pattern
-  /// is added where the projector lights the surface.
+  /// is added where the projector lights the surface. Without @p with_depth the output's depth is left empty (it
+  /// is not drawn, read back or remapped: a third of the work when only the image is wanted).
   RenderOutput render(const CameraModel& camera, const Eigen::Isometry3d& world_from_optical,
-                      const std::vector<VisualPart>& parts, const ProjectorSpec* projector = nullptr);
+                      const std::vector<VisualPart>& parts, const ProjectorSpec* projector = nullptr,
+                      bool with_depth = true);
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-/// Raw sensor output from a rendered colour image: additive Gaussian noise of @p noise_sd grey levels, 8-bit
-/// quantisation, then either `bayer_bggr8` (one channel per pixel, B G / G R) or `mono8`. Returns CV_8UC1.
+/// Raw sensor output from a rendered colour image: what each pixel measures, either `bayer_bggr8` (one channel per
+/// pixel, B G / G R) or `mono8` (grey), plus Gaussian noise of @p noise_sd grey levels, quantised to 8 bits.
+/// Returns CV_8UC1.
 cv::Mat toRawImage(const cv::Mat& rgb, bool bayer, double noise_sd, uint32_t seed);
 
 }  // namespace pr2_sim_bullet

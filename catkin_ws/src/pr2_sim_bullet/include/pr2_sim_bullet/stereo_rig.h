@@ -40,8 +40,9 @@ class StereoRig {
             const StereoRigFrames& frames = StereoRigFrames());
   void setMode(ProjectorMode mode);
   ProjectorMode mode() const { return mode_; }
-  /// The next pair. Throws std::logic_error when the world has no gripper, std::out_of_range for a missing frame.
-  StereoFrame capture(const World& world);
+  /// The next pair; its depth images are left empty without @p with_depth. Throws std::logic_error when the world
+  /// has no gripper, std::out_of_range for a missing frame.
+  StereoFrame capture(const World& world, bool with_depth = true);
   const CameraModel& camera() const { return camera_; }
 
  private:

@@ -285,7 +285,8 @@ void Simulator::publishPair(const StereoFrame& frame, const std::string& left_fr
         toImage(toRawImage(out[k]->colour, bayer_, noise_sd_, static_cast<uint32_t>(frame.sequence * 2 + k + 1)),
                 bayer_ ? "bayer_bggr8" : "mono8", frames[k], stamp));
     pubs[k].info.publish(toInfo(camera.calibration(k == 0 ? 0.0 : baseline), frames[k], stamp));
-    if (pubs[k].depth.getNumSubscribers() > 0) pubs[k].depth.publish(toImage(out[k]->depth, "32FC1", frames[k], stamp));
+    if (!out[k]->depth.empty() && pubs[k].depth.getNumSubscribers() > 0)
+      pubs[k].depth.publish(toImage(out[k]->depth, "32FC1", frames[k], stamp));
   }
 }
 
@@ -297,8 +298,12 @@ void Simulator::publishCameras(const ros::Time& stamp) {
     }
     return false;
   };
+  // Ground-truth depth costs a third of a render: drawn only while someone listens.
+  auto depth_wanted = [](CameraPubs(&p)[2]) {
+    return p[0].depth.getNumSubscribers() + p[1].depth.getNumSubscribers() > 0;
+  };
   if (wanted(gripper_pubs_) || projector_pub_.getNumSubscribers() > 0) {
-    const StereoFrame frame = gripper_rig_->capture(*world_);
+    const StereoFrame frame = gripper_rig_->capture(*world_, depth_wanted(gripper_pubs_));
     publishPair(frame, kLeftOptical, stamp, gripper_pubs_, gripper_rig_->camera(), 0.03);
     gripper_stereo_driver::ProjectorStatePtr state(new gripper_stereo_driver::ProjectorState);
     state->header.stamp = stamp;
@@ -309,8 +314,10 @@ void Simulator::publishCameras(const ros::Time& stamp) {
   if (wanted(head_pubs_)) {
     StereoFrame frame;
     const std::vector<VisualPart> parts = world_->visuals();
-    frame.left = renderer_->render(head_camera_, head_left_, parts);
-    frame.right = renderer_->render(head_camera_, head_left_ * Eigen::Translation3d(head_baseline_, 0, 0), parts);
+    const bool depth = depth_wanted(head_pubs_);
+    frame.left = renderer_->render(head_camera_, head_left_, parts, nullptr, depth);
+    frame.right =
+        renderer_->render(head_camera_, head_left_ * Eigen::Translation3d(head_baseline_, 0, 0), parts, nullptr, depth);
     publishPair(frame, "head_stereo_left_optical_frame", stamp, head_pubs_, head_camera_, head_baseline_);
   }
 }
