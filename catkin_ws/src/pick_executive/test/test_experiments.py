@@ -175,14 +175,18 @@ class TeaboxTest(unittest.TestCase):
             box = ex.find_object(scene, "tea_box")
             roll, pitch, yaw = box["pose"]["rpy"]
             self.assertAlmostEqual(yaw, t["yaw"])
-            bottom, _ = ex.object_vertical_extent(box)
+            bottom, top = ex.object_vertical_extent(box)
             self.assertAlmostEqual(bottom, 0.75, delta=0.002)  # resting on the table, lying or upright
             if t["set"] == "top":
-                self.assertAlmostEqual(roll, 1.5707963)
+                # laid down on its narrow long side: 13 cm high, 16 x 7.5 cm from above (its 16 cm upright height
+                # lies flat)
+                self.assertAlmostEqual((roll, pitch), (0.0, 1.5707963))
+                self.assertAlmostEqual(top - bottom, 0.13, delta=0.002)
                 self.assertLessEqual(math.hypot(box["pose"]["xyz"][0] - 0.6, box["pose"]["xyz"][1]), 0.05 + 1e-9)
                 self.assertEqual(len(scene["objects"]), 1)
             else:
                 self.assertEqual(roll, 0.0)
+                self.assertAlmostEqual(top - bottom, 0.16, delta=0.002)  # upright
                 names = [o["name"] for o in scene["objects"]]
                 self.assertEqual("soup_can" in names, t["obstacle"])
                 if t["obstacle"]:  # the can never touches the turned box

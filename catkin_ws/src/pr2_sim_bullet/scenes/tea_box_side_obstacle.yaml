@@ -4,10 +4,10 @@ settle_time: 0.5
 objects:
   - name: tea_box
     shape: box
-    size: [0.16, 0.075, 0.13]
+    size: [0.13, 0.075, 0.16]
     mass: 0.25
     colour: [0.85, 0.7, 0.4]
-    pose: {xyz: [0.64, 0.0, 0.815]}
+    pose: {xyz: [0.64, 0.0, 0.83]}
   - name: soup_can
     shape: cylinder
     size: {diameter: 0.065, height: 0.10}

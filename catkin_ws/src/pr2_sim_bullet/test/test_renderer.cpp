@@ -44,6 +44,28 @@ Eigen::Vector3d pixelRay(const CameraModel& camera, const Eigen::Isometry3d& opt
   return optical.linear() * Eigen::Vector3d(n.x(), n.y(), 1.0);
 }
 
+/// Compares the rendered depth of every @p step-th pixel at 0.1-0.6 m away from edges with Bullet's ray cast through
+/// it (within 0.5 mm), and calls @p f(depth, ray cast depth, hit point) for each.
+template <typename F>
+void expectDepthMatchesRayCasts(const World& world, const CameraModel& camera, const Eigen::Isometry3d& optical,
+                                const cv::Mat& depth, int step, F f) {
+  for (int v = 4; v < depth.rows - 4; v += step) {
+    for (int u = 4; u < depth.cols - 4; u += step) {
+      const float d = depth.at<float>(v, u);
+      if (!(d >= 0.1f && d <= 0.6f) || nearEdge(depth, u, v, 0.0003f)) continue;
+      Eigen::Vector3d hit;
+      const Eigen::Vector3d dir = pixelRay(camera, optical, u, v);
+      if (!world.rayCast(optical.translation(), optical.translation() + 2.0 * dir, hit)) {
+        ADD_FAILURE() << "the ray of pixel " << u << ", " << v << " hits nothing";
+        continue;
+      }
+      const double z = (optical.inverse() * hit).z();
+      EXPECT_NEAR(z, d, 0.0005) << "pixel " << u << ", " << v;
+      f(d, z, hit);
+    }
+  }
+}
+
 /// Whether the projector's rays to the surface points seen at (u, v) and 4 pixels around it are all blocked.
 bool deepInShadow(const World& world, const CameraModel& camera, const Eigen::Isometry3d& optical, const cv::Mat& depth,
                   const Eigen::Vector3d& projector, int u, int v) {
@@ -74,20 +96,11 @@ TEST(Renderer, DepthEqualsBulletRayCasts) {
     ASSERT_EQ(out.depth.cols, 640);
     ASSERT_EQ(out.depth.rows, 480);
     int compared = 0, near_range = 0;
-    for (int v = 4; v < 476; v += 6) {
-      for (int u = 4; u < 636; u += 6) {
-        const float d = out.depth.at<float>(v, u);
-        if (!(d >= 0.1f && d <= 0.6f) || nearEdge(out.depth, u, v, 0.0003f)) continue;
-        Eigen::Vector3d hit;
-        const Eigen::Vector3d dir = pixelRay(camera, optical, u, v);
-        ASSERT_TRUE(world.rayCast(optical.translation(), optical.translation() + 2.0 * dir, hit)) << u << " " << v;
-        const double z = (optical.inverse() * hit).z();
-        worst = std::max(worst, std::abs(z - d));
-        EXPECT_NEAR(z, d, 0.0005) << "pixel " << u << ", " << v;
-        ++compared;
-        near_range += d < 0.3f;
-      }
-    }
+    expectDepthMatchesRayCasts(world, camera, optical, out.depth, 6, [&](float d, double z, const Eigen::Vector3d&) {
+      worst = std::max(worst, std::abs(z - d));
+      ++compared;
+      near_range += d < 0.3f;
+    });
     EXPECT_GT(compared, 2000);
     EXPECT_GT(near_range, 100) << "the near field should be in the comparison";
   }
@@ -128,18 +141,8 @@ TEST(Renderer, MeshObjectsRenderAndCollideAsTheirHull) {
   const Eigen::Isometry3d optical = opticalFrameLookingAt({0.35, -0.08, 0.95}, {0.55, -0.08, 0.77});
   const RenderOutput out = renderer.render(camera, optical, world.visuals());
   int on_wedge = 0;
-  for (int v = 4; v < 476; v += 4) {
-    for (int u = 4; u < 636; u += 4) {
-      const float d = out.depth.at<float>(v, u);
-      if (!(d >= 0.1f && d <= 0.6f) || nearEdge(out.depth, u, v, 0.0003f)) continue;
-      Eigen::Vector3d hit;
-      const Eigen::Vector3d dir = pixelRay(camera, optical, u, v);
-      ASSERT_TRUE(world.rayCast(optical.translation(), optical.translation() + 2.0 * dir, hit));
-      const double z = (optical.inverse() * hit).z();
-      EXPECT_NEAR(z, d, 0.0005) << "pixel " << u << ", " << v;
-      on_wedge += hit.z() > 0.755;
-    }
-  }
+  expectDepthMatchesRayCasts(world, camera, optical, out.depth, 4,
+                             [&](float, double, const Eigen::Vector3d& hit) { on_wedge += hit.z() > 0.755; });
   EXPECT_GT(on_wedge, 200) << "the wedge should fill part of the view";
 }
 

@@ -26,6 +26,7 @@ back_off: 0.03                     # m back along the approach after a single-fi
 side_step: 0.015                   # m sideways towards the touching finger
 max_approach_tries: 5
 side_step_shrink: 0.5              # side step factor once both fingers have touched
+widen_on_contact: true             # ours: a fingertip contact with the fingers part open first opens them fully
 goal_tolerance: 0.01               # m: a stop this close to the goal counts as arrived
 max_approach_angle: 1.0471975511965976  # rad between the approach and Gx (ours)
 

@@ -80,6 +80,8 @@ const char* graspEventName(GraspEvent event) {
       return "back off";
     case GraspEvent::kSideStep:
       return "side step";
+    case GraspEvent::kWidened:
+      return "widened";
     case GraspEvent::kApproachTriesExhausted:
       return "approach tries exhausted";
     case GraspEvent::kFirstTouch:
@@ -476,6 +478,22 @@ struct ReactiveGrasp::Session {
       if (stop.kind == Stop::kObstacle) {
         log(GraspEvent::kObstacleStop, short_of_goal, stop.detail);
         return {};
+      }
+      if (p.widen_on_contact && p.max_gap - opening > p.side_step && tries < p.max_approach_tries) {
+        log(GraspEvent::kFingerContact, short_of_goal, stop.left && stop.right ? "both" : stop.left ? "left" : "right");
+        // Fingers part open landing on something: most likely an object wider than the planner saw. Opening them
+        // moves both outwards by more than a side step would move one.
+        setPhase(Phase::kApproach, ++tries);
+        log(GraspEvent::kBackOff, p.back_off);
+        RETURN_IF_ERROR(reach(poseAt(handPosition() - p.back_off * dir), false, "back off"));
+        opening = p.max_gap;
+        log(GraspEvent::kWidened, opening);
+        GripperResult g;
+        RETURN_IF_ERROR(gripper(opening, p.close_effort, &g));
+        RETURN_IF_ERROR(zero(ContactDetector::Reset::kShort));
+        ever_left = ever_right = false;  // touches of the narrower fingers say nothing of where the wider ones fit
+        RETURN_IF_ERROR(guardedMove(poseAt(target), &stop));
+        continue;
       }
       if (stop.left && stop.right) {
         log(GraspEvent::kBothFingersTouched, short_of_goal);

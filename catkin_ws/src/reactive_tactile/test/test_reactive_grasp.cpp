@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -549,6 +550,37 @@ TEST(ReactiveGraspRun, BothFingersTouchedShrinksTheSideStep) {
   EXPECT_DOUBLE_EQ(steps[1], -0.0075);
   EXPECT_NEAR(w.toGoal(r.final_pose.translation()).y(), 0.0075, 2e-4);
   EXPECT_NEAR(r.gripper_opening, 0.075, 2e-4);
+}
+
+TEST(ReactiveGraspRun, PartOpenFingersLandingOnAWiderObjectOpenFullyAndReachTheGoal) {
+  // The planner saw only a sliver of a 7.5 cm face and suggested 4 cm: both fingertips land on the face.
+  FakeWorld w(sidePose());
+  w.objects = {box(0.15, -0.0375, -0.05, 0.3, 0.0375, 0.05)};
+  ReactiveGoal goal = makeGoal(w.goal(), true);
+  goal.gripper_opening = 0.04;
+  const ReactiveResult r = runGrasp(w, goal).result;
+  ASSERT_TRUE(r.success) << dump(r);
+  EXPECT_EQ(details(r, GraspEvent::kFingerContact), std::vector<std::string>{"both"});
+  EXPECT_EQ(values(r, GraspEvent::kWidened), std::vector<double>{0.09});
+  EXPECT_EQ(r.count(GraspEvent::kSideStep), 0);
+  EXPECT_EQ(r.count(GraspEvent::kGoalReached), 1);
+  EXPECT_NEAR(w.toGoal(r.final_pose.translation()).x(), 0.0, 1e-6);
+  EXPECT_NEAR(r.gripper_opening, 0.075, 2e-4);
+  // The fingers opened only after the back-off: the tips had met the face at G x = 0.15 - 0.186, 3 cm before.
+  const auto widened = std::find_if(w.grips.begin(), w.grips.end(), [](const auto& g) { return g.target > 0.089; });
+  ASSERT_NE(widened, w.grips.end());
+  EXPECT_LT(widened->hand.x(), 0.15 - kTipX1 - 0.025);
+
+  // Without the widening (the original), both fingertips on the face end the approach there and the close finds
+  // nothing between the pads.
+  FakeWorld w2(sidePose());
+  w2.objects = w.objects;
+  ReactiveParams original;
+  original.widen_on_contact = false;
+  const ReactiveResult r2 = runGrasp(w2, goal, original).result;
+  EXPECT_EQ(r2.count(GraspEvent::kWidened), 0);
+  EXPECT_GE(r2.count(GraspEvent::kBothFingersTouched), 1);
+  EXPECT_FALSE(r2.success);
 }
 
 TEST(ReactiveGraspRun, ApproachTriesExhaustedClosesAnywayAndReportsTheTruth) {

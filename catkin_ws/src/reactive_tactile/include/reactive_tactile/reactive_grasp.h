@@ -119,7 +119,12 @@ struct ReactiveParams {
   double side_step = 0.015;       ///< m, sideways (along +-Gy, orthogonal to the approach) towards that finger
   int max_approach_tries = 5;     ///< back-off-and-side-step retries per approach (0: stop at the first contact)
   double side_step_shrink = 0.5;  ///< side step factor once both fingers have touched (original: halve)
-  double goal_tolerance = 0.01;   ///< m, a stop this close to the goal along the approach counts as arrived
+  /// Ours: a fingertip contact while the fingers are open less than max_gap - side_step first opens them to max_gap
+  /// (after the back-off, without a side step). The planner's opening is the width of the points it saw, which a
+  /// partial view makes narrower than the object: on the upright tea box seen from the side, 3.3 cm planned for its
+  /// 7.5 cm face, and 1.5 cm side steps never cleared it. Side steps follow if a finger still touches.
+  bool widen_on_contact = true;
+  double goal_tolerance = 0.01;  ///< m, a stop this close to the goal along the approach counts as arrived
   double max_approach_angle = 1.0471975511965976;  ///< rad, approach at most this far off Gx (ours: 60 deg)
 
   // Compliant close (design notes 4.2).
@@ -214,6 +219,7 @@ enum class GraspEvent {
   kSideStepShrunk,          ///< both fingers have touched: value = new side step (m)
   kBackOff,                 ///< value = distance (m)
   kSideStep,                ///< value = signed step along +Gy (m)
+  kWidened,                 ///< a fingertip touched with the fingers part open: opened to value (m)
   kApproachTriesExhausted,  ///< ran out of side steps: close anyway, the verdict tells
   kFirstTouch,              ///< compliant close: one pad touched first (detail "left" / "right"), value = gap
   kBothTouch,               ///< compliant close: both pads touch, value = gap

@@ -80,6 +80,7 @@ ReactiveParams loadReactiveParams(const ros::NodeHandle& pnh) {
       {"contact/release", &p.contact.release},
   };
   for (const auto& [name, value] : ints) readParam(pnh, name, value);
+  pnh.param("widen_on_contact", p.widen_on_contact, p.widen_on_contact);
   return p;
 }
 
