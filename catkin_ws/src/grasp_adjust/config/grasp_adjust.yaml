@@ -24,6 +24,10 @@ recentre_radius: 0.05
 recentre_depth: 0.05      # m: points farther behind the pivot along the approach (the hand's own speckle) are not objects
 recentre_height: 0.02     # m: points lower above the table (its stereo noise) are not objects
 recentre_max_shift: 0.2   # m: no re-centring farther (another pregrasp's object; phantoms at the view's rim)
+# Ours: a global start pose touching nothing slides forward along its approach (advance_step at a time, at most
+# max_advance m) to the first pose that touches the cloud; the paper's grid lies across the approach only.
+max_advance: 0.05
+advance_step: 0.01
 # Cloud: 3 mm voxels, 5 mm table margin, clouds older than 2 s are stale.
 voxel_size: 0.003
 table_margin: 0.005

@@ -129,6 +129,8 @@ std::string validate(const SearchParams& p) {
   if (!(p.recentre_depth > 0)) return "recentre_depth must be > 0 m";
   if (!(p.recentre_height >= 0)) return "recentre_height must be >= 0 m";
   if (!(p.recentre_max_shift > 0)) return "recentre_max_shift must be > 0 m";
+  if (!(p.max_advance >= 0 && p.max_advance <= 0.5)) return "max_advance must be in [0, 0.5] m";
+  if (!(p.advance_step > 0 && p.advance_step <= 0.1)) return "advance_step must be in (0, 0.1] m";
   return {};
 }
 
@@ -274,9 +276,18 @@ SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& pa
 
   PoseMemo memo;
   std::vector<GraspResult> live;
+  // A global start touching nothing slides along its approach to the first pose that touches (max_advance).
+  const int advances =
+      mode == SearchMode::kGlobal ? static_cast<int>(std::floor(params.max_advance / params.advance_step + 1e-9)) : 0;
   for (const PoseOffset& s : starts) {
-    const GraspResult& r = memo.get(ev, s);
-    if (r.features.touchesCloud()) live.push_back(r);
+    const GraspResult* r = &memo.get(ev, s);
+    const Eigen::Vector3d approach = ev.frame().pose(s).linear().col(0);
+    for (int k = 1; k <= advances && !r->features.touchesCloud(); ++k) {
+      PoseOffset moved = s;
+      moved.translation += k * params.advance_step * approach;
+      r = &memo.get(ev, moved);
+    }
+    if (r->features.touchesCloud()) live.push_back(*r);
   }
   out.candidates_touching = live.size();
   if (!report(SearchProgress::kCandidates, std::numeric_limits<double>::quiet_NaN())) return out;
@@ -321,8 +332,10 @@ SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& pa
 namespace grasp_adjust {
 Region searchRegion(SearchMode mode, const PoseFrame& frame, const GripperModel& model, const SearchParams& params) {
   const int steps = mode == SearchMode::kSinglePose ? 0 : params.coarse_steps + params.max_deep_steps;
-  // Each step moves at most two steps along each dimension.
-  const double travel = 2.0 * steps * params.translation_step;
+  // Each step moves at most two steps along each dimension; a global start may first slide max_advance along its
+  // approach.
+  const double travel =
+      2.0 * steps * params.translation_step + (mode == SearchMode::kGlobal ? params.max_advance : 0.0);
   const double reach = model.radiusAbout(model.box(BoxId::kTarget).centre()) + travel + 1e-3;
   Region region;
   region.min.setConstant(std::numeric_limits<float>::infinity());

@@ -214,6 +214,41 @@ TEST(Search, GlobalSearchFindsObjectSixCentimetresAway) {
   }
 }
 
+TEST(Search, GlobalStartPosesSlideAlongTheApproachToAFacePastTheFingertips) {
+  // The side tea box case: the upright box's near face lies 1.5 cm past the fingertips of the intended grasp, so no
+  // start pose of the paper's grid (across the approach) holds a point between its fingers: only the turned ones
+  // reach the face, with a fingertip corner, and their descent ends with nothing viable.
+  Scene scene;
+  scene.shapes.push_back(boxOnTable(0.0, 0.0, 0.0, Eigen::Vector3d(0.13, 0.075, 0.16)));
+  const GripperModel model;
+  const double fingertips_past_pivot = model.box(BoxId::kSpace).max.x() - kPivotG.x();
+  const Eigen::Vector3d pivot(-0.065 - 0.015 - fingertips_past_pivot, 0.0, 0.06);
+  SearchParams paper;
+  paper.max_advance = 0.0;
+  const SearchRun without = runSearch(scene, sideGrasp(pivot, 0.0), SearchMode::kGlobal, paper);
+  EXPECT_TRUE(without.outcome.results.empty());
+
+  const SearchRun run = runSearch(scene, sideGrasp(pivot, 0.0), SearchMode::kGlobal);
+  EXPECT_GT(run.outcome.candidates_touching, without.outcome.candidates_touching);
+  ASSERT_FALSE(run.outcome.results.empty());
+  const GraspResult& best = run.outcome.results.front();
+  EXPECT_TRUE(best.viable);
+  EXPECT_GT(best.features.target_points, 20u);
+  EXPECT_EQ(best.features.collision_points, 0u);
+  // The grasp moved in along the approach, past the near face, and no farther than the slide plus the descent.
+  const Eigen::Vector3d moved = best.pose * kPivotG - pivot;
+  EXPECT_GT(moved.x(), 0.015) << moved.transpose();
+  const SearchParams p;
+  EXPECT_LT(moved.x(), p.max_advance + 2.0 * (p.coarse_steps + p.max_deep_steps) * p.translation_step);
+
+  SearchParams bad;
+  bad.max_advance = -0.01;
+  EXPECT_FALSE(validate(bad).empty());
+  bad.max_advance = 0.05;
+  bad.advance_step = 0.0;
+  EXPECT_FALSE(validate(bad).empty());
+}
+
 TEST(Search, RecentringMovesTheGridOntoTheNearestObject) {
   // A can 11 cm off the pregrasp, another 20 cm off the other way: the grid moves onto the nearer one only.
   Scene scene;

@@ -62,6 +62,14 @@ struct SearchParams {
   /// is another pregrasp's object, and at the rim of the gripper camera's view (about 30 cm from a top pregrasp's
   /// pivot) stereo gives phantoms that a closer look does not confirm. 0.2 m covers the basin experiment's grid.
   double recentre_max_shift = 0.2;
+  /// Ours: a global start pose whose boxes hold no point slides forward along its own approach (Gx), advance_step
+  /// at a time and at most max_advance, to the first pose that touches the cloud, as the hand would on its way in.
+  /// The paper's grid lies across the approach only, so an object whose near face lies just past the fingertips of
+  /// the intended grasp is touched by no start pose: a side pregrasp's grasp ends 5 cm before the workspace centre,
+  /// and the near face of the upright tea box there lies 0-1 cm past it (measured: 11 of 70 side trials found no
+  /// viable grasp). 0 disables.
+  double max_advance = 0.05;
+  double advance_step = 0.01;  ///< m
 };
 
 /// One result pose.

@@ -87,6 +87,8 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
   s.recentre_depth = c.recentre_depth;
   s.recentre_height = c.recentre_height;
   s.recentre_max_shift = c.recentre_max_shift;
+  s.max_advance = c.max_advance;
+  s.advance_step = c.advance_step;
   const std::string problem = validate(s);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!problem.empty()) {

@@ -394,12 +394,14 @@ PickExecutive::Status PickExecutive::commandGripper(double gap, double effort,
 PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const ros::Time& after,
                                                sensor_msgs::PointCloud2ConstPtr* cloud) {
   auto latest = std::make_shared<sensor_msgs::PointCloud2ConstPtr>();
+  auto arrival = std::make_shared<ros::WallTime>();
   auto guard = std::make_shared<std::mutex>();
   // Subscribed only while needed: with nothing listening the stereo chain renders and computes nothing.
-  ros::Subscriber sub =
-      nh_.subscribe<sensor_msgs::PointCloud2>(topic, 1, [latest, guard](const sensor_msgs::PointCloud2ConstPtr& msg) {
+  ros::Subscriber sub = nh_.subscribe<sensor_msgs::PointCloud2>(
+      topic, 1, [latest, arrival, guard](const sensor_msgs::PointCloud2ConstPtr& msg) {
         std::lock_guard<std::mutex> lock(*guard);
         *latest = msg;
+        *arrival = ros::WallTime::now();
       });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(cloud_timeout_);
   while (true) {
@@ -407,6 +409,7 @@ PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const r
       std::lock_guard<std::mutex> lock(*guard);
       if (*latest && (*latest)->header.stamp > after) {
         *cloud = *latest;
+        cloud_arrival_ = *arrival;
         return {};
       }
     }
@@ -866,7 +869,13 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
     startPhase(Phase::kLocalSearch);
     s = adjust(grasp_adjust::AdjustGraspGoal::LOCAL_SEARCH, chosen.pose, cloud, &chosen);
     endPhase(result);
-    if (s.ok()) break;
+    if (s.ok()) {
+      // The pipeline's part of the frame-to-grasp latency (issue target 50 ms with the stereo chain's own, which its
+      // benchmark measures): from the fresh cloud's arrival here to the local grasp in hand.
+      ROS_INFO("pick_executive: cloud to local grasp %.1f ms (wall)",
+               (ros::WallTime::now() - cloud_arrival_).toSec() * 1e3);
+      break;
+    }
     // The closer look may show the chosen grasp colliding, or the object elsewhere than the first look put it: a
     // global search on this look (ours; the paper stops here) finds the grasp it does allow, looked at once more.
     if (s.code != PickupResult::NO_VIABLE_GRASP || !goal.use_global || replans >= local_replans_) return s;

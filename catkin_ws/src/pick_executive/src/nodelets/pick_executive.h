@@ -85,6 +85,7 @@ class PickExecutive {
   /// AUTO: the head cloud's tabletop clusters (nearest the workspace centre first) minus the given-up ones.
   Status autoPregrasp(geometry_msgs::PoseStamped* pregrasp);
   /// Waits (wall time, cloud_timeout) for a cloud on @p topic stamped after @p after; subscribed only meanwhile.
+  /// The wall time the returned cloud arrived goes to cloud_arrival_.
   Status waitCloud(const std::string& topic, const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
   /// A pickup: goal checks, then attempt() from the goal's pregrasp and, after a physical miss, up to ~regrasps more
   /// from the missed grasp's pregrasp (phases appended to @p result).
@@ -204,6 +205,7 @@ class PickExecutive {
   std::mutex run_mutex_;                  // one goal (pickup or clear_table) moves the hand at a time
   std::atomic<bool> clearing_{false};     // a clear_table goal is running: feedback and preempts are its
   geometry_msgs::PoseStamped last_pose_;  // palm pose of the last move or grasp result (empty frame: unknown)
+  ros::WallTime cloud_arrival_;           // when waitCloud's last cloud arrived (for the cloud-to-grasp latency)
   ClearTableFeedback clear_feedback_;
   Phase phase_ = Phase::kMoveToPregrasp;
   ros::Time phase_start_;
