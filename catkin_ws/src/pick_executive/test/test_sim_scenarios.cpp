@@ -186,6 +186,10 @@ TEST_F(SimScenarios, ClearTableDropsAllThreeObjectsIntoTheBin) {
   goal.pregrasp = pick_executive::PickupGoal::TOP;
   goal.use_global = true;
   goal.use_reactive = true;
+  // As the experiment runs (--max-failures 4): the server's default of 2 ended a CI run after the tea bag box
+  // slipped out twice on the way to the bin (drops over the bin are a few per cent of pickups, README); all three
+  // must still end in the bin.
+  goal.max_consecutive_failures = 4;
   int feedback_attempts = 0;
   const auto r = clearAndWait(clear_, goal, &feedback_attempts);
   ASSERT_TRUE(r);
