@@ -8,6 +8,7 @@
 #include <pr2_sim_bullet/GetObjectPoses.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <regex>
@@ -124,6 +125,10 @@ TEST_F(SimPickup, TopPickupWithGlobalSearchAndReactiveGraspLiftsTheCan) {
   ASSERT_EQ(r->phase_times.size(), r->phase_names.size());
   for (double t : r->phase_times) EXPECT_GE(t, 0.0);
   EXPECT_EQ(r->chosen_grasp.header.frame_id, "base_footprint");
+  // One grasp per pass that reached GRASP; the last is the chosen one.
+  const size_t passes = std::count(r->phase_names.begin(), r->phase_names.end(), std::string("GRASP"));
+  ASSERT_EQ(r->attempted_grasps.size(), passes);
+  EXPECT_EQ(r->attempted_grasps.back().pose.position.x, r->chosen_grasp.pose.position.x);
   // The chosen grasp's pivot is over the can (within its radius, 3.25 cm).
   EXPECT_LT(std::hypot(r->chosen_grasp.pose.position.x - start.position.x,
                        r->chosen_grasp.pose.position.y - start.position.y),

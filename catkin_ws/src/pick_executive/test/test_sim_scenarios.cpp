@@ -338,10 +338,12 @@ TEST_F(SimScenarios, MultiViewMapAvoidsTheCollisionOfTheHeadOnlyPlan) {
   ASSERT_TRUE(sendAndWait(pickup_, goal, 500)) << "pickup did not finish";
   const auto r = pickup_.getResult();
   printPhases(*r);
-  ASSERT_FALSE(r->chosen_grasp.header.frame_id.empty()) << r->error_message;
-  const size_t fused_hits = collisions(volume, r->chosen_grasp.pose);
-  std::printf("  multi-view plan: %s, %zu points of the true bottle in the hand\n",
-              describe(r->chosen_grasp.pose).c_str(), fused_hits);
+  // The first pass's grasp: a regrasp plans on the bottle where the missed grasp left it, not where it stood.
+  ASSERT_FALSE(r->attempted_grasps.empty()) << r->error_message;
+  const geometry_msgs::Pose& fused_grasp = r->attempted_grasps.front().pose;
+  const size_t fused_hits = collisions(volume, fused_grasp);
+  std::printf("  multi-view plan: %s, %zu points of the true bottle in the hand (%zu grasp(s) tried)\n",
+              describe(fused_grasp).c_str(), fused_hits, r->attempted_grasps.size());
   EXPECT_EQ(fused_hits, 0u) << "planned on the fused map, the grasp still enters the bottle";
   // Whether the lift holds is the reactive grasp's matter, not the map's: the collision-free grasp on the 0.6 kg
   // bottle's top 3 cm held in two of three runs (the pads slipped in the other), so it is reported, not required.

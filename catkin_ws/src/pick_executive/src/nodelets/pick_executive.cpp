@@ -884,6 +884,7 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
     if (!r.ok()) return {r.code, r.message + " (re-planning after: " + s.message + ")"};
   }
   result->chosen_grasp = chosen.pose;
+  result->attempted_grasps.push_back(chosen.pose);
 
   startPhase(Phase::kGrasp);
   geometry_msgs::PoseStamped hand;
