@@ -66,6 +66,26 @@ void BM_PrepareAfterNormals(benchmark::State& state) {
 }
 BENCHMARK(BM_PrepareAfterNormals)->Unit(benchmark::kMillisecond);
 
+/// The whole preparation (normals to index) for a local and a global search's region, on the image rectangle of
+/// the region (PrepareParams::crop_image, the default) against the whole image.
+void prepareWhole(benchmark::State& state, SearchMode mode, bool crop_image) {
+  const Fixture& f = fixture();
+  PrepareParams pp;
+  pp.crop_image = crop_image;
+  const Region region = searchRegion(mode, f.frame, f.model, SearchParams());
+  size_t kept = 0;
+  for (auto _ : state) kept = prepareCloud(f.sensor, f.camera.cast<float>(), pp, true, 0.0, region)->size();
+  state.counters["points_out"] = static_cast<double>(kept);
+}
+void BM_PrepareLocalRectangle(benchmark::State& state) { prepareWhole(state, SearchMode::kLocal, true); }
+void BM_PrepareLocalWholeImage(benchmark::State& state) { prepareWhole(state, SearchMode::kLocal, false); }
+void BM_PrepareGlobalRectangle(benchmark::State& state) { prepareWhole(state, SearchMode::kGlobal, true); }
+void BM_PrepareGlobalWholeImage(benchmark::State& state) { prepareWhole(state, SearchMode::kGlobal, false); }
+BENCHMARK(BM_PrepareLocalRectangle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrepareLocalWholeImage)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrepareGlobalRectangle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PrepareGlobalWholeImage)->Unit(benchmark::kMillisecond);
+
 void runSearch(benchmark::State& state, SearchMode mode, const PreparedCloud::Ptr& cloud) {
   const Fixture& f = fixture();
   size_t evals = 0, results = 0, rebuilds = 0, cache = 0, revisits = 0;

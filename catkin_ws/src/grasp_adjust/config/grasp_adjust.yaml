@@ -38,6 +38,9 @@ max_markers: 5
 # camera sees its open fingers. Empty self_frame disables the filter.
 self_frame: ""                # the launch files of the gripper-camera pipelines set r_gripper_palm_link
 self_padding: 0.01
+# Normals only on the image rectangle holding the search region's points (the same normals there as on the whole
+# image, which false computes).
+crop_image: true
 # Isolated points (fewer than outlier_min_neighbours others within outlier_radius m, after the voxel filter) are
 # stereo noise, not objects: removed, so that an empty view is EMPTY_CLOUD. 0 disables.
 outlier_min_neighbours: 3

@@ -119,18 +119,19 @@ float sampleSpacing(const pcl::PointCloud<pcl::PointXYZ>& c) {
   return d[d.size() / 2];
 }
 
+int normalStride(const pcl::PointCloud<pcl::PointXYZ>& cloud, const PrepareParams& params) {
+  if (cloud.height < 2 || cloud.width < 2 || params.max_normal_stride <= 1 || params.voxel_size <= 0) return 1;
+  const float spacing = sampleSpacing(cloud);
+  return spacing > 0 ? std::clamp(static_cast<int>(params.voxel_size / spacing), 1, params.max_normal_stride) : 1;
+}
+
 pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl::PointXYZ>& full,
-                                                      const PrepareParams& params, const Eigen::Vector3f& viewpoint) {
+                                                      const PrepareParams& params, const Eigen::Vector3f& viewpoint,
+                                                      int stride) {
   pcl::PointCloud<pcl::Normal> normals;
   const bool organised = full.height > 1 && full.width > 1;
   pcl::PointCloud<pcl::PointXYZ>::Ptr input(new pcl::PointCloud<pcl::PointXYZ>);
-  int stride = 1;
-  if (organised && params.max_normal_stride > 1 && params.voxel_size > 0) {
-    const float spacing = sampleSpacing(full);
-    if (spacing > 0) {
-      stride = std::clamp(static_cast<int>(params.voxel_size / spacing), 1, params.max_normal_stride);
-    }
-  }
+  if (stride <= 0) stride = normalStride(full, params);
   if (organised && stride > 1) {
     input->width = (full.width + stride - 1) / stride;
     input->height = (full.height + stride - 1) / stride;
@@ -196,10 +197,67 @@ pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl:
 PreparedCloud::Ptr prepareCloud(const pcl::PointCloud<pcl::PointXYZ>& sensor_cloud,
                                 const Eigen::Isometry3f& world_from_sensor, const PrepareParams& params, bool has_table,
                                 double table_height, const Region& region) {
-  const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals = computeNormals(sensor_cloud, params);
-  pcl::PointCloud<pcl::PointNormal> world;
-  pcl::transformPointCloudWithNormals(*with_normals, world, world_from_sensor.matrix());
-  return std::make_shared<const PreparedCloud>(world, params, has_table, table_height, region);
+  const auto prepare = [&](const pcl::PointCloud<pcl::PointXYZ>& sensor, int stride) {
+    const pcl::PointCloud<pcl::PointNormal>::Ptr with_normals =
+        computeNormals(sensor, params, Eigen::Vector3f::Zero(), stride);
+    pcl::PointCloud<pcl::PointNormal> world;
+    pcl::transformPointCloudWithNormals(*with_normals, world, world_from_sensor.matrix());
+    return std::make_shared<PreparedCloud>(world, params, has_table, table_height, region);
+  };
+  const uint32_t width = sensor_cloud.width, height = sensor_cloud.height;
+  if (!params.crop_image || width < 2 || height < 2) return prepare(sensor_cloud, 0);
+
+  // Organised: one pass over the strided samples gives the counts the whole image would, and the image rectangle
+  // of the samples in the region (grown by a millimetre: the transform here may round differently from PCL's).
+  const int stride = normalStride(sensor_cloud, params);
+  const float floor_z = has_table ? static_cast<float>(table_height + params.table_margin) : -1e9f;
+  const Eigen::Vector3f lo = region.min - Eigen::Vector3f::Constant(1e-3f);
+  const Eigen::Vector3f hi = region.max + Eigen::Vector3f::Constant(1e-3f);
+  size_t finite = 0, above = 0;
+  int64_t u0 = width, u1 = -1, v0 = height, v1 = -1;
+  for (uint32_t v = 0; v < height; v += stride) {
+    for (uint32_t u = 0; u < width; u += stride) {
+      const pcl::PointXYZ& p = sensor_cloud.at(u, v);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+      ++finite;
+      const Eigen::Vector3f w = world_from_sensor * p.getVector3fMap();
+      if (w.z() <= floor_z) continue;
+      ++above;
+      if ((w.array() < lo.array()).any() || (w.array() > hi.array()).any()) continue;
+      u0 = std::min<int64_t>(u0, u);
+      u1 = std::max<int64_t>(u1, u);
+      v0 = std::min<int64_t>(v0, v);
+      v1 = std::max<int64_t>(v1, v);
+    }
+  }
+  std::shared_ptr<PreparedCloud> out;
+  if (u1 < 0) {
+    out = std::make_shared<PreparedCloud>(pcl::PointCloud<pcl::PointNormal>(), params, has_table, table_height, region);
+  } else {
+    // The smoothing window (in strided samples) and two more on every side: the normals of the region's samples
+    // see the same neighbourhood, depth edges included, as on the whole image. Multiples of the stride keep the
+    // samples those of the whole image.
+    const int64_t margin = (static_cast<int64_t>(std::ceil(params.normal_smoothing_size)) + 2) * stride;
+    u0 = std::max<int64_t>(0, u0 - margin);
+    v0 = std::max<int64_t>(0, v0 - margin);
+    u1 = std::min<int64_t>(width - 1, u1 + margin);
+    v1 = std::min<int64_t>(height - 1, v1 + margin);
+    // Thread-local: the rectangle's buffer is reused from cloud to cloud, not mapped afresh.
+    thread_local pcl::PointCloud<pcl::PointXYZ> sub;
+    sub.resize(static_cast<size_t>(u1 - u0 + 1) * (v1 - v0 + 1));
+    sub.width = static_cast<uint32_t>(u1 - u0 + 1);
+    sub.height = static_cast<uint32_t>(v1 - v0 + 1);
+    sub.is_dense = false;
+    for (int64_t v = v0; v <= v1; ++v)
+      std::copy_n(&sensor_cloud.at(static_cast<int>(u0), static_cast<int>(v)), sub.width,
+                  &sub.at(0, static_cast<int>(v - v0)));
+    out = prepare(sub, stride);
+  }
+  // The counts of the whole image, as without the rectangle.
+  out->stats_.input_points = static_cast<size_t>((width + stride - 1) / stride) * ((height + stride - 1) / stride);
+  out->stats_.finite_points = finite;
+  out->stats_.above_table = above;
+  return out;
 }
 
 size_t removeHandPoints(pcl::PointCloud<pcl::PointXYZ>& cloud, const GripperModel& model,

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <pcl_conversions/pcl_conversions.h>
 #include <ros/ros.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -130,6 +131,38 @@ TEST_F(ActionServerTest, TopicCloudIsUsedAndStaleCloudRejected) {
   ros::WallDuration(0.5).sleep();
   auto fresh = send(client, goal(AdjustGraspGoal::GLOBAL_SEARCH, false), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_FALSE(fresh->grasps.empty());
+}
+
+TEST_F(ActionServerTest, GoalNamesAReceivedCloudByStamp) {
+  ros::Publisher pub = nh_.advertise<sensor_msgs::PointCloud2>("/test_cloud", 2);
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < until) ros::WallDuration(0.01).sleep();
+  ASSERT_GT(pub.getNumSubscribers(), 0u);
+  const sensor_msgs::PointCloud2 named = sceneCloud();
+  pub.publish(named);
+  ros::WallDuration(0.3).sleep();
+  // A later cloud that sees nothing: the latest, which a goal without a stamp would use.
+  sensor_msgs::PointCloud2 blank = sceneCloud();
+  blank.header.stamp = named.header.stamp + ros::Duration(0.1);
+  for (sensor_msgs::PointCloud2Iterator<float> x(blank, "x"); x != x.end(); ++x)
+    x[0] = x[1] = x[2] = std::numeric_limits<float>::quiet_NaN();
+  pub.publish(blank);
+  ros::WallDuration(0.3).sleep();
+
+  Client client("adjust_grasp", true);
+  AdjustGraspGoal g = goal(AdjustGraspGoal::LOCAL_SEARCH, false);
+  g.cloud_stamp = named.header.stamp;
+  const auto found = send(client, g, actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_FALSE(found->grasps.empty());
+  EXPECT_GT(found->prepare_time, 0.0);
+  EXPECT_LE(found->prepare_time, found->search_time);
+  const auto latest =
+      send(client, goal(AdjustGraspGoal::LOCAL_SEARCH, false), actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(latest->error_code, AdjustGraspResult::EMPTY_CLOUD);
+  g.cloud_stamp = named.header.stamp - ros::Duration(5.0);
+  const auto missing = send(client, g, actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(missing->error_code, AdjustGraspResult::NO_CLOUD);
+  EXPECT_NE(missing->error_message.find("no cloud stamped"), std::string::npos) << missing->error_message;
 }
 
 TEST_F(ActionServerTest, BadInputIsReportedWithACode) {

@@ -4,10 +4,10 @@
 #include "pr2_sim_bullet/LoadScene.h"
 
 #include <gtest/gtest.h>
+#include <ros/package.h>
 #include <ros/ros.h>
 #include <ros/topic.h>
 #include <sensor_msgs/PointCloud2.h>
-#include <ros/package.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
@@ -43,7 +43,8 @@ int handVoxels(ros::NodeHandle& nh, const std::string& topic, const tf2_ros::Buf
   for (sensor_msgs::PointCloud2ConstIterator<float> it(*map, "x"); it != it.end(); ++it)
     points.emplace_back(it[0], it[1], it[2]);
   int n = 0;
-  for (const auto id : {grasp_adjust::BoxId::kPalm, grasp_adjust::BoxId::kLeftFinger, grasp_adjust::BoxId::kRightFinger})
+  for (const auto id :
+       {grasp_adjust::BoxId::kPalm, grasp_adjust::BoxId::kLeftFinger, grasp_adjust::BoxId::kRightFinger})
     n += static_cast<int>(model.pointsInBox(points, palm.cast<float>(), id).size());
   return n;
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 using namespace grasp_adjust;
@@ -341,6 +342,44 @@ TEST(Search, CropToSearchRegionChangesNothing) {
     EXPECT_EQ(ra.results[i].features.value, rb.results[i].features.value);
     EXPECT_TRUE(ra.results[i].pose.isApprox(rb.results[i].pose));
   }
+}
+
+TEST(Prepare, ImageRectangleGivesTheWholeImagesPointsAndNormals) {
+  // The benchmark's view (640 x 480, 0.25 m above the clutter: stride 3), default preparation (voxels, outliers).
+  const Scene scene = grasp_adjust::testing::clutteredTabletop();
+  const GripperModel model;
+  const Eigen::Isometry3d camera = grasp_adjust::testing::lookAt({0, 0, 0.25}, {0, 0, 0});
+  const auto sensor = grasp_adjust::testing::renderCloud(scene, camera, 640, 480, 320.0, 1.5, 0.001);
+  PrepareParams whole, rect;
+  whole.crop_image = false;
+  whole.outlier_min_neighbours = rect.outlier_min_neighbours = 3;
+  size_t compared = 0;
+  for (const auto& mode_pivot :
+       {std::make_pair(SearchMode::kLocal, Eigen::Vector3d(0.0, 0.0, 0.07)),
+        std::make_pair(SearchMode::kLocal, Eigen::Vector3d(0.09, -0.06, 0.05)),
+        std::make_pair(SearchMode::kGlobal, Eigen::Vector3d(-0.05, 0.04, 0.06)),
+        std::make_pair(SearchMode::kLocal, Eigen::Vector3d(0.0, 0.0, 0.9))}) {  // above everything: empty
+    const PoseFrame frame(topGrasp(mode_pivot.second, 0.3), kPivotG);
+    const Region region = searchRegion(mode_pivot.first, frame, model, SearchParams());
+    const auto a = prepareCloud(sensor, camera.cast<float>(), whole, true, 0.0, region);
+    const auto b = prepareCloud(sensor, camera.cast<float>(), rect, true, 0.0, region);
+    const PrepareStats &sa = a->stats(), &sb = b->stats();
+    EXPECT_EQ(sa.input_points, sb.input_points);
+    EXPECT_EQ(sa.finite_points, sb.finite_points);
+    EXPECT_EQ(sa.above_table, sb.above_table);
+    EXPECT_EQ(sa.in_region, sb.in_region);
+    EXPECT_EQ(sa.outliers, sb.outliers);
+    ASSERT_EQ(a->size(), b->size()) << mode_pivot.second.transpose();
+    for (size_t i = 0; i < a->size(); ++i) {
+      ASSERT_EQ(a->points()[i], b->points()[i]) << i;
+      for (int k = 0; k < 3; ++k) {
+        const float na = a->normals()[i][k], nb = b->normals()[i][k];
+        ASSERT_TRUE(na == nb || (std::isnan(na) && std::isnan(nb))) << i << ": " << na << " vs " << nb;
+      }
+    }
+    compared += a->size();
+  }
+  EXPECT_GT(compared, 1000u) << "the regions hold points";
 }
 
 TEST(Prepare, SampleSpacingAndStrideFollowTheCamera) {

@@ -18,6 +18,7 @@ std::string TabletopParams::validate() const {
   if (!(voxel > 0) || !(tolerance > voxel * 0.5) || !std::isfinite(tolerance))
     return "tabletop: voxel > 0 and tolerance > voxel / 2 required";
   if (min_points < 1) return "tabletop: min_points must be >= 1";
+  if (well_seen_points < 0) return "tabletop: well_seen_points must be >= 0";
   return {};
 }
 
@@ -82,7 +83,10 @@ std::vector<TabletopCluster> segmentTabletop(const pcl::PointCloud<pcl::PointXYZ
     c.length = hi[1] - lo[1];
     out.push_back(c);
   }
-  std::sort(out.begin(), out.end(), [&ws](const TabletopCluster& a, const TabletopCluster& b) {
+  const size_t well_seen = static_cast<size_t>(std::max(0, params.well_seen_points));
+  std::sort(out.begin(), out.end(), [&](const TabletopCluster& a, const TabletopCluster& b) {
+    const bool a_sliver = a.points < well_seen, b_sliver = b.points < well_seen;
+    if (a_sliver != b_sliver) return b_sliver;
     return (a.centroid.head<2>() - ws.centre).norm() < (b.centroid.head<2>() - ws.centre).norm();
   });
   return out;

@@ -52,6 +52,28 @@ TEST(Tabletop, TwoBoxesTwoClustersNearestFirst) {
   EXPECT_NEAR(clusters[0].width, 0.03, 0.006);
 }
 
+TEST(Tabletop, SliversComeAfterTheWellSeenObjects) {
+  Workspace ws;
+  pcl::PointCloud<pcl::PointXYZ> cloud = table();
+  addBox(cloud, 0.60, 0.0, 0.012, 0.012, 0.025, 0.0);  // a 1.2 cm sliver at the centre: a few dozen voxels
+  addBox(cloud, 0.72, 0.15, 0.06, 0.04, 0.10, 0.0);    // a whole object farther away
+  const auto clusters = segmentTabletop(cloud, ws, TabletopParams());
+  ASSERT_EQ(clusters.size(), 2u);
+  EXPECT_LT(clusters[1].points, 60u) << "a sliver";
+  EXPECT_GE(clusters[1].points, 20u) << "a cluster still";
+  EXPECT_GE(clusters[0].points, 60u);
+  EXPECT_NEAR(clusters[0].centroid.x(), 0.72, 0.01) << "the well-seen object first";
+  EXPECT_NEAR(clusters[1].centroid.x(), 0.60, 0.01);
+  // Nearest first only: the sliver leads.
+  TabletopParams nearest;
+  nearest.well_seen_points = 0;
+  const auto by_distance = segmentTabletop(cloud, ws, nearest);
+  ASSERT_EQ(by_distance.size(), 2u);
+  EXPECT_NEAR(by_distance[0].centroid.x(), 0.60, 0.01);
+  nearest.well_seen_points = -1;
+  EXPECT_FALSE(nearest.validate().empty());
+}
+
 TEST(Tabletop, EmptyTableAndOutOfRegionGiveNothing) {
   Workspace ws;
   EXPECT_TRUE(segmentTabletop(table(), ws, TabletopParams()).empty());

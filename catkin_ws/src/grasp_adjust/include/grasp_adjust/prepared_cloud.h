@@ -42,6 +42,10 @@ struct PrepareParams {
   /// the cloud). The voxel filter would merge the dropped points anyway; stride 3 cuts the normals time from
   /// 48 ms to 5 ms on the 640 x 480 benchmark cloud. 1 disables.
   int max_normal_stride = 4;
+  /// Organised clouds: normals only on the image rectangle holding the (strided) points inside the search region,
+  /// grown by the smoothing window and two samples, where they equal the whole image's (a local search's region
+  /// covers a fraction of the gripper camera's image). false: the whole image, the reference of the tests.
+  bool crop_image = true;
   /// Organised clouds: integral-image normals (PCL AVERAGE_3D_GRADIENT) with these settings.
   float normal_max_depth_change = 0.02f;
   float normal_smoothing_size = 10.0f;
@@ -78,6 +82,9 @@ struct Region {
  */
 class PreparedCloud {
  public:
+  friend std::shared_ptr<const PreparedCloud> prepareCloud(const pcl::PointCloud<pcl::PointXYZ>&,
+                                                           const Eigen::Isometry3f&, const PrepareParams&, bool, double,
+                                                           const Region&);
   using Ptr = std::shared_ptr<const PreparedCloud>;
 
   /// Builds from world-frame points with normals (non-finite points are dropped).
@@ -147,7 +154,12 @@ float sampleSpacing(const pcl::PointCloud<pcl::PointXYZ>& organised);
  */
 pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                                       const PrepareParams& params,
-                                                      const Eigen::Vector3f& viewpoint = Eigen::Vector3f::Zero());
+                                                      const Eigen::Vector3f& viewpoint = Eigen::Vector3f::Zero(),
+                                                      int stride = 0);
+
+/// The row and column stride of an organised cloud's normals (PrepareParams::max_normal_stride); 1 for others.
+/// computeNormals() chooses it when given stride 0.
+int normalStride(const pcl::PointCloud<pcl::PointXYZ>& cloud, const PrepareParams& params);
 
 /**
  * @brief The whole preparation of a sensor cloud: normals in the sensor frame (oriented towards its origin), then

@@ -5,6 +5,7 @@
 #include <pcl_conversions/pcl_conversions.h>
 #include <tf2_eigen/tf2_eigen.h>
 
+#include <chrono>
 #include <cmath>
 
 namespace grasp_adjust {
@@ -21,6 +22,8 @@ AdjustGraspServer::AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh)
   pnh_.param<std::string>("working_frame", working_frame_, "base_footprint");
   pnh_.param("tf_timeout", tf_timeout_, 0.2);  // s to wait for a transform
   // Isolated-point filter (PrepareParams::outlier_*): not in dynamic_reconfigure, set at start.
+  // Normals on the search region's image rectangle only (PrepareParams::crop_image; false: the whole image).
+  pnh_.param("crop_image", prepare_params_.crop_image, true);
   pnh_.param("outlier_min_neighbours", prepare_params_.outlier_min_neighbours, 3);
   pnh_.param("outlier_radius", prepare_params_.outlier_radius, 0.01);
   if (prepare_params_.outlier_min_neighbours < 0 || !(prepare_params_.outlier_radius > 0)) {
@@ -64,10 +67,14 @@ AdjustGraspServer::AdjustGraspServer(ros::NodeHandle nh, ros::NodeHandle pnh)
 }
 
 void AdjustGraspServer::cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (clouds_received_ == 0) first_cloud_time_ = ros::Time::now();
-  ++clouds_received_;
-  latest_cloud_ = cloud;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (clouds_received_ == 0) first_cloud_time_ = ros::Time::now();
+    ++clouds_received_;
+    recent_clouds_.push_back(cloud);
+    if (recent_clouds_.size() > kRecentClouds) recent_clouds_.pop_front();
+  }
+  cloud_arrived_.notify_all();
 }
 
 void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
@@ -105,10 +112,10 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
 
 void AdjustGraspServer::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!latest_cloud_) {
+  if (recent_clouds_.empty()) {
     stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no cloud received on " + cloud_sub_.getTopic());
   } else {
-    const double age = (ros::Time::now() - latest_cloud_->header.stamp).toSec();
+    const double age = (ros::Time::now() - recent_clouds_.back()->header.stamp).toSec();
     if (age > max_cloud_age_) {
       stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "latest cloud is stale (%.1f s old)", age);
     } else {
@@ -124,9 +131,9 @@ void AdjustGraspServer::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
 }
 
 AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& pose_msg,
-                                              const sensor_msgs::PointCloud2& goal_cloud, SearchMode mode,
-                                              bool has_table, double table_height, const ProgressCallback& progress,
-                                              double min_yaw, double max_yaw) {
+                                              const sensor_msgs::PointCloud2& goal_cloud, const ros::Time& cloud_stamp,
+                                              SearchMode mode, bool has_table, double table_height,
+                                              const ProgressCallback& progress, double min_yaw, double max_yaw) {
   Job job;
   auto fail = [&job](int32_t code, const std::string& message) {
     job.code = code;
@@ -139,12 +146,23 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
   double max_age;
   sensor_msgs::PointCloud2ConstPtr cloud;
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
     search_params = search_params_;
     prepare_params = prepare_params_;
     eval_params = eval_params_;
     max_age = max_cloud_age_;
-    cloud = latest_cloud_;
+    if (!recent_clouds_.empty()) cloud = recent_clouds_.back();
+    if (!cloud_stamp.isZero() && goal_cloud.width * goal_cloud.height == 0) {
+      // The client's subscription and ours deliver the same message on different threads: wait (tf_timeout at
+      // most) for ours to catch up.
+      const auto stamped = [&]() {
+        for (const auto& c : recent_clouds_)
+          if (c->header.stamp == cloud_stamp) return c;
+        return sensor_msgs::PointCloud2ConstPtr();
+      };
+      cloud_arrived_.wait_for(lock, std::chrono::duration<double>(tf_timeout_), [&]() { return !!stamped(); });
+      cloud = stamped();
+    }
   }
   Eigen::Isometry3d pose_in;
   const std::string pose_problem = poseFromMsg(pose_msg.pose, pose_in);
@@ -163,6 +181,10 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
   if (goal_cloud.width * goal_cloud.height > 0) {
     // The goal's cloud is only read here; an aliasing pointer with a no-op deleter avoids copying it.
     cloud = sensor_msgs::PointCloud2ConstPtr(&goal_cloud, [](const sensor_msgs::PointCloud2*) {});
+  } else if (!cloud && !cloud_stamp.isZero()) {
+    return fail(AdjustGraspResult::NO_CLOUD, "no cloud stamped " + std::to_string(cloud_stamp.toSec()) +
+                                                 " among the last " + std::to_string(kRecentClouds) + " received on " +
+                                                 cloud_sub_.getTopic() + "; send the cloud in the goal instead");
   } else if (!cloud) {
     return fail(AdjustGraspResult::NO_CLOUD,
                 "no cloud in the goal and none received on " + cloud_sub_.getTopic() + "; is the camera running?");
@@ -189,8 +211,9 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
                 std::string("cannot transform to working frame '") + working_frame_ + "': " + e.what());
   }
 
-  pcl::PointCloud<pcl::PointXYZ> sensor_cloud;
-  pcl::fromROSMsg(*cloud, sensor_cloud);
+  // One buffer per thread (goals and score_grasp run on their own): clouds of one size reuse its memory.
+  thread_local pcl::PointCloud<pcl::PointXYZ> sensor_cloud;
+  xyzFromMsg(*cloud, &sensor_cloud);
   if (!self_frame_.empty()) {
     // The hand's own fingers in the gripper camera's view are not objects (see removeHandPoints).
     try {
@@ -222,6 +245,7 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
   };
   const PoseFrame frame(world_from_pose_frame * pose_in, model_.box(BoxId::kTarget).centre().cast<double>());
   const PreparedCloud::Ptr prepared = crop(frame);
+  job.prepared = ros::WallTime::now();
   if (prepared->empty()) {
     const PrepareStats& st = prepared->stats();
     return fail(AdjustGraspResult::EMPTY_CLOUD,
@@ -304,13 +328,14 @@ void AdjustGraspServer::execute(const AdjustGraspGoalConstPtr& goal) {
   };
   const double inf = std::numeric_limits<double>::infinity();
   Job job =
-      run(goal->intended_pose, goal->cloud, static_cast<SearchMode>(goal->mode), goal->has_table, goal->table_height,
-          progress, goal->limit_yaw ? goal->min_yaw : -inf, goal->limit_yaw ? goal->max_yaw : inf);
+      run(goal->intended_pose, goal->cloud, goal->cloud_stamp, static_cast<SearchMode>(goal->mode), goal->has_table,
+          goal->table_height, progress, goal->limit_yaw ? goal->min_yaw : -inf, goal->limit_yaw ? goal->max_yaw : inf);
   const ros::Time stamp = ros::Time::now();
   result.error_code = job.code;
   result.error_message = job.message;
   result.poses_evaluated = static_cast<uint32_t>(job.outcome.evaluations);
   result.search_time = (ros::WallTime::now() - start).toSec();
+  result.prepare_time = job.prepared.isZero() ? 0.0 : (job.prepared - start).toSec();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     last_search_time_ = result.search_time;
@@ -320,8 +345,9 @@ void AdjustGraspServer::execute(const AdjustGraspGoalConstPtr& goal) {
     std::vector<GraspResult>& r = job.outcome.results;
     if (goal->max_results > 0 && r.size() > goal->max_results) r.resize(goal->max_results);
     for (const GraspResult& g : r) result.grasps.push_back(candidateToMsg(g, g.cost, working_frame_, stamp));
-    publishVisuals(job, stamp);
+    // The result first: the client's clock runs from its cloud to this result; the visuals are for rviz.
     action_server_.setSucceeded(result);
+    publishVisuals(job, stamp);
   } else if (job.code == AdjustGraspResult::PREEMPTED) {
     action_server_.setPreempted(result, job.message);
   } else {
@@ -331,7 +357,7 @@ void AdjustGraspServer::execute(const AdjustGraspGoalConstPtr& goal) {
 }
 
 bool AdjustGraspServer::score(ScoreGrasp::Request& req, ScoreGrasp::Response& res) {
-  Job job = run(req.pose, req.cloud, SearchMode::kSinglePose, req.has_table, req.table_height, {});
+  Job job = run(req.pose, req.cloud, ros::Time(), SearchMode::kSinglePose, req.has_table, req.table_height, {});
   res.error_code = job.code;
   res.error_message = job.message;
   if (job.code == AdjustGraspResult::SUCCESS) {

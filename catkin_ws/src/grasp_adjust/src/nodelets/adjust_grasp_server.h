@@ -17,6 +17,8 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <condition_variable>
+#include <deque>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -41,6 +43,7 @@ class AdjustGraspServer {
     std::string message;
     SearchOutcome outcome;
     std::unique_ptr<GraspEvaluator> evaluator;
+    ros::WallTime prepared;  ///< when the first crop was ready (zero if the goal failed before)
   };
 
   void cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud);
@@ -51,9 +54,10 @@ class AdjustGraspServer {
 
   /// Validates input, transforms, prepares and searches. @p progress may be empty. The yaw window (rad) narrows
   /// the node's SearchParams for this search only (AdjustGrasp.action's limit_yaw).
-  Job run(const geometry_msgs::PoseStamped& pose, const sensor_msgs::PointCloud2& goal_cloud, SearchMode mode,
-          bool has_table, double table_height, const ProgressCallback& progress,
-          double min_yaw = -std::numeric_limits<double>::infinity(),
+  /// An empty @p goal_cloud means a received one: stamped @p cloud_stamp if that is non-zero, else the latest.
+  Job run(const geometry_msgs::PoseStamped& pose, const sensor_msgs::PointCloud2& goal_cloud,
+          const ros::Time& cloud_stamp, SearchMode mode, bool has_table, double table_height,
+          const ProgressCallback& progress, double min_yaw = -std::numeric_limits<double>::infinity(),
           double max_yaw = std::numeric_limits<double>::infinity());
   void publishVisuals(const Job& job, const ros::Time& stamp);
 
@@ -75,12 +79,16 @@ class AdjustGraspServer {
   int max_markers_ = 5;
   GripperModel model_;
 
-  std::mutex mutex_;  // guards the parameters and the latest cloud below
+  std::mutex mutex_;  // guards the parameters and the recent clouds below
   SearchParams search_params_;
   PrepareParams prepare_params_;
   EvaluationParams eval_params_;
   double max_cloud_age_ = 2.0;
-  sensor_msgs::PointCloud2ConstPtr latest_cloud_;
+  /// The last kRecentClouds received, oldest first: a goal may name one by stamp (the newest may already have replaced
+  /// the one its client holds).
+  static constexpr size_t kRecentClouds = 4;
+  std::deque<sensor_msgs::PointCloud2ConstPtr> recent_clouds_;
+  std::condition_variable cloud_arrived_;  // a goal naming a stamp may come before our own callback had the cloud
   size_t clouds_received_ = 0;
   ros::Time first_cloud_time_;
   double last_search_time_ = 0;

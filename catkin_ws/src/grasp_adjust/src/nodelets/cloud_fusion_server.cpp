@@ -99,8 +99,8 @@ void CloudFusionServer::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud, d
                        cloud->header.frame_id.c_str());
     return;
   }
-  pcl::PointCloud<pcl::PointXYZ> sensor_points;
-  pcl::fromROSMsg(*cloud, sensor_points);
+  thread_local pcl::PointCloud<pcl::PointXYZ> sensor_points;  // reused: clouds of one size allocate nothing
+  xyzFromMsg(*cloud, &sensor_points);
   const std::vector<Eigen::Vector3f> points =
       mapPoints(sensor_points, map_sensor, self_frame_.empty() ? nullptr : &hand_model_, hand_sensor,
                 static_cast<float>(self_padding_));

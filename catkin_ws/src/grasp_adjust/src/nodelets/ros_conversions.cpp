@@ -1,6 +1,7 @@
 #include "ros_conversions.h"
 
 #include <pcl_conversions/pcl_conversions.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <cmath>
@@ -13,6 +14,25 @@ bool hasXyzFields(const sensor_msgs::PointCloud2& cloud) {
     if ((f.name == "x" || f.name == "y" || f.name == "z") && f.datatype == sensor_msgs::PointField::FLOAT32) ++found;
   }
   return found == 3;
+}
+
+void xyzFromMsg(const sensor_msgs::PointCloud2& msg, pcl::PointCloud<pcl::PointXYZ>* out) {
+  out->header.frame_id = msg.header.frame_id;
+  out->header.stamp = pcl_conversions::toPCL(msg.header.stamp);
+  out->resize(static_cast<size_t>(msg.width) * msg.height);
+  out->width = msg.width;
+  out->height = msg.height;
+  bool dense = true;
+  size_t i = 0;
+  for (sensor_msgs::PointCloud2ConstIterator<float> x(msg, "x"), y(msg, "y"), z(msg, "z"); x != x.end();
+       ++x, ++y, ++z, ++i) {
+    pcl::PointXYZ& p = (*out)[i];
+    p.x = *x;
+    p.y = *y;
+    p.z = *z;
+    dense = dense && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  }
+  out->is_dense = dense;
 }
 
 std::string poseFromMsg(const geometry_msgs::Pose& msg, Eigen::Isometry3d& out, double tolerance) {

@@ -39,6 +39,11 @@ struct TabletopParams {
   double voxel = 0.005;                   ///< m, voxel grid before clustering
   double tolerance = 0.015;               ///< m, Euclidean cluster tolerance (objects closer than this merge)
   int min_points = 20;                    ///< after the voxel filter: fewer is noise
+  /// Clusters with fewer points (after the voxel filter) come after all the others: the sliver of an object that the
+  /// head sees past another one (6-14 mm wide, 20-41 points in the paper clutter runs of 2026-12-18), aimed at first,
+  /// led the hand into the object hiding it (14 of 30 failed pickups in two runs); once the others are gone it is seen
+  /// whole. The smallest paper object seen whole (a 5 x 15 cm eraser) holds about 300. 0: nearest first only.
+  int well_seen_points = 60;
   /// Empty if usable, else what is wrong.
   std::string validate() const;
 };
@@ -46,7 +51,8 @@ struct TabletopParams {
 /**
  * @brief Clusters of the points of @p cloud (gravity-aligned frame) between min_height and max_height above the
  * table, inside the region around the workspace centre, sorted by horizontal distance to the centre (nearest
- * first). Non-finite points are skipped.
+ * first), those with fewer than TabletopParams::well_seen_points after all the others. Non-finite points are
+ * skipped.
  */
 std::vector<TabletopCluster> segmentTabletop(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Workspace& ws,
                                              const TabletopParams& params);

@@ -18,7 +18,7 @@ static_assert(PickupFeedback::MOVE_TO_NEW_PREGRASP == static_cast<uint8_t>(Phase
 
 namespace {
 
-constexpr double kPoll = 0.005;  // s (wall) between checks of a running wait
+constexpr double kPoll = 0.001;  // s (wall) between checks of a running wait (it adds to the frame-to-grasp latency)
 
 geometry_msgs::PoseStamped toMsg(const Eigen::Isometry3d& pose, const std::string& frame) {
   geometry_msgs::PoseStamped m;
@@ -156,6 +156,7 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("auto_voxel", tabletop_.voxel, tabletop_.voxel);
   pnh_.param("auto_cluster_tolerance", tabletop_.tolerance, tabletop_.tolerance);
   pnh_.param("auto_min_points", tabletop_.min_points, tabletop_.min_points);
+  pnh_.param("auto_well_seen_points", tabletop_.well_seen_points, tabletop_.well_seen_points);
   pnh_.param("auto_grasp_depth", auto_depth_, auto_depth_);
   pnh_.param("auto_give_up", auto_give_up_, auto_give_up_);
   pnh_.param("auto_clearance", auto_clearance_, auto_clearance_);
@@ -409,6 +410,7 @@ PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const r
       std::lock_guard<std::mutex> lock(*guard);
       if (*latest && (*latest)->header.stamp > after) {
         *cloud = *latest;
+        topic_cloud_ = *latest;
         cloud_arrival_ = *arrival;
         return {};
       }
@@ -424,17 +426,21 @@ PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const r
 }
 
 PickExecutive::Status PickExecutive::sense(const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud) {
-  Status s = waitCloud("cloud", after, cloud);
-  if (!s.ok() || !hold_.require_pads) return s;
+  baseline_after_ = after;  // the hand stays here until the grasp: its pads' baseline is taken then (padBaselines)
+  return waitCloud("cloud", after, cloud);
+}
 
-  // Pad baselines of the free hand, for the verdict after the lift.
+PickExecutive::Status PickExecutive::padBaselines() {
+  if (!hold_.require_pads) return {};
+  // Pad baselines of the free hand, for the verdict after the lift: samples since the last look, which the hand took
+  // where it still is. Taken here, not at the look, so that waiting for them adds nothing to the frame-to-grasp time.
   const ros::WallTime pad_deadline = ros::WallTime::now() + ros::WallDuration(state_timeout_);
   while (true) {
     std::vector<std::vector<int16_t>> l, r;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (const auto& p : pressure_) {
-        if (p->header.stamp <= after) continue;
+        if (p->header.stamp <= baseline_after_) continue;
         l.push_back(p->l_finger_tip);
         r.push_back(p->r_finger_tip);
       }
@@ -460,8 +466,14 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   goal.intended_pose = intended;
   goal.intended_pose.header.stamp = ros::Time(0);  // latest transform: the frames involved are static
   goal.mode = mode;
-  // The fresh cloud goes in the goal: the server's own latest cloud might still be the one from before the move.
-  goal.cloud = *cloud;
+  // The fresh cloud is named in the goal: the server's own latest cloud might still be the one from before the move.
+  // A cloud as it came on our topic goes by its stamp (the server subscribes the same topic in the pipelines: no copy
+  // of its megabytes); one we built (a fused map's) goes whole.
+  const bool by_stamp = share_clouds_ && cloud == topic_cloud_;
+  if (by_stamp)
+    goal.cloud_stamp = cloud->header.stamp;
+  else
+    goal.cloud = *cloud;
   goal.has_table = true;
   goal.table_height = workspace_.table_height;
   goal.max_results = 5;
@@ -474,6 +486,7 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
     goal.min_yaw = window.first;
     goal.max_yaw = window.second;
   }
+  adjust_sent_ = ros::WallTime::now();
   adjust_client_->sendGoal(goal);
   Status s = waitDone(*adjust_client_, "adjust_grasp " + what, adjust_timeout_, PickupResult::NO_VIABLE_GRASP);
   if (!s.ok()) return s;
@@ -489,13 +502,22 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
     if (!s.ok()) return s;
     r = adjust_client_->getResult();
   }
+  if (by_stamp && r->error_code == grasp_adjust::AdjustGraspResult::NO_CLOUD) {
+    ROS_WARN("pick_executive: adjust_grasp does not receive our cloud topic (%s); sending whole clouds from now on",
+             r->error_message.c_str());
+    share_clouds_ = false;
+    return adjust(mode, intended, cloud, best);
+  }
   const std::string msg = "adjust_grasp " + what + ": code " + std::to_string(r->error_code) + ": " + r->error_message;
   switch (r->error_code) {
     case AR::SUCCESS:
       if (r->grasps.empty()) return {PickupResult::NO_VIABLE_GRASP, "adjust_grasp " + what + ": no grasps returned"};
       *best = r->grasps.front();
-      ROS_INFO("pick_executive: %s: %zu grasps, best cost %.3f, opening %.3f m, %.1f ms", what.c_str(),
-               r->grasps.size(), best->cost, best->gripper_opening, r->search_time * 1e3);
+      adjust_search_ = r->search_time;
+      adjust_prepare_ = r->prepare_time;
+      ROS_INFO("pick_executive: %s: %zu grasps, best cost %.3f, opening %.3f m, %.1f ms (%.1f ms preparing)",
+               what.c_str(), r->grasps.size(), best->cost, best->gripper_opening, r->search_time * 1e3,
+               r->prepare_time * 1e3);
       return {};
     case AR::NO_CLOUD:
     case AR::STALE_CLOUD:
@@ -872,8 +894,12 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
     if (s.ok()) {
       // The pipeline's part of the frame-to-grasp latency (issue target 50 ms with the stereo chain's own, which its
       // benchmark measures): from the fresh cloud's arrival here to the local grasp in hand.
-      ROS_INFO("pick_executive: cloud to local grasp %.1f ms (wall)",
-               (ros::WallTime::now() - cloud_arrival_).toSec() * 1e3);
+      const ros::WallTime now = ros::WallTime::now();
+      ROS_INFO(
+          "pick_executive: cloud to local grasp %.1f ms (wall): %.1f before the goal, %.1f preparing, %.1f searching, "
+          "%.1f to the result",
+          (now - cloud_arrival_).toSec() * 1e3, (adjust_sent_ - cloud_arrival_).toSec() * 1e3, adjust_prepare_ * 1e3,
+          (adjust_search_ - adjust_prepare_) * 1e3, ((now - adjust_sent_).toSec() - adjust_search_) * 1e3);
       break;
     }
     // The closer look may show the chosen grasp colliding, or the object elsewhere than the first look put it: a
@@ -888,7 +914,8 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
 
   startPhase(Phase::kGrasp);
   geometry_msgs::PoseStamped hand;
-  s = goal.use_reactive ? graspReactive(chosen, &hand) : graspPlain(chosen, &hand);
+  s = padBaselines();
+  if (s.ok()) s = goal.use_reactive ? graspReactive(chosen, &hand) : graspPlain(chosen, &hand);
   // The grasp touched gently (its contact force limit); what holds the object from the lift on is the full squeeze.
   // Measured on the paper clutter scenes: at 20 N most objects lost were heavy ones held off their centre of mass
   // (the 1 kg milk carton) creeping down the pads during the transfer to the bin.

@@ -121,8 +121,11 @@ class PickExecutive {
   /// (position, angle) of @p target.
   bool arrivedLoaded(const geometry_msgs::PoseStamped& final, const geometry_msgs::PoseStamped& target);
   Status commandGripper(double gap, double effort, reactive_tactile::GripperCommandResult* out);
-  /// A cloud stamped after @p after (and pad baselines from samples after it).
+  /// A cloud stamped after @p after; the pads' baseline is then due from samples after it (padBaselines).
   Status sense(const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
+  /// Pad baselines from the samples since the last sense() (the hand has not moved since); TACTILE_FAILURE if too few
+  /// arrive within ~state_timeout. Nothing to do without ~require_pads.
+  Status padBaselines();
   Status adjust(uint8_t mode, const geometry_msgs::PoseStamped& intended, const sensor_msgs::PointCloud2ConstPtr& cloud,
                 grasp_adjust::GraspCandidate* best);
   Status graspReactive(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
@@ -205,7 +208,13 @@ class PickExecutive {
   std::mutex run_mutex_;                  // one goal (pickup or clear_table) moves the hand at a time
   std::atomic<bool> clearing_{false};     // a clear_table goal is running: feedback and preempts are its
   geometry_msgs::PoseStamped last_pose_;  // palm pose of the last move or grasp result (empty frame: unknown)
+  ros::Time baseline_after_;              // the last sense()'s move end: pad baseline samples come after it
   ros::WallTime cloud_arrival_;           // when waitCloud's last cloud arrived (for the cloud-to-grasp latency)
+  sensor_msgs::PointCloud2ConstPtr topic_cloud_;  // waitCloud's last cloud: a goal names it by stamp (zero-copy)
+  bool share_clouds_ = true;   // adjust_grasp finds our clouds by stamp (false once it did not: another input topic)
+  ros::WallTime adjust_sent_;  // when adjust() sent its last goal, and that goal's result's search and
+  double adjust_search_ = 0;   // preparation times (s): the parts of the cloud-to-grasp latency
+  double adjust_prepare_ = 0;
   ClearTableFeedback clear_feedback_;
   Phase phase_ = Phase::kMoveToPregrasp;
   ros::Time phase_start_;
