@@ -34,19 +34,33 @@ std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, cons
       s.yaw = yaw;
       out.push_back(s);
     }
-    return out;
-  }
-  const auto axes = gridAxes(frame.intended());
-  const double half = 0.5 * (params.grid_size - 1);
-  for (int i = 0; i < params.grid_size; ++i) {
-    for (int j = 0; j < params.grid_size; ++j) {
-      for (double yaw : yaws) {
-        PoseOffset s;
-        s.translation = (i - half) * params.grid_cell * axes.first + (j - half) * params.grid_cell * axes.second;
-        s.yaw = yaw;
-        out.push_back(s);
+  } else {
+    const auto axes = gridAxes(frame.intended());
+    const double half = 0.5 * (params.grid_size - 1);
+    for (int i = 0; i < params.grid_size; ++i) {
+      for (int j = 0; j < params.grid_size; ++j) {
+        for (double yaw : yaws) {
+          PoseOffset s;
+          s.translation = (i - half) * params.grid_cell * axes.first + (j - half) * params.grid_cell * axes.second;
+          s.yaw = yaw;
+          out.push_back(s);
+        }
       }
     }
+  }
+  if (!params.pivot_region.isEmpty()) {
+    // Pivots outside the region move to its nearest point; starts that meet there are one start.
+    std::vector<PoseOffset> inside;
+    for (PoseOffset s : out) {
+      const Eigen::Vector3d pivot = frame.pivotWorld() + s.translation;
+      s.translation =
+          pivot.cwiseMax(params.pivot_region.min()).cwiseMin(params.pivot_region.max()) - frame.pivotWorld();
+      const bool seen = std::any_of(inside.begin(), inside.end(), [&](const PoseOffset& o) {
+        return o.yaw == s.yaw && (o.translation - s.translation).norm() < 1e-9;
+      });
+      if (!seen) inside.push_back(s);
+    }
+    out.swap(inside);
   }
   return out;
 }
@@ -68,6 +82,7 @@ bool recentredIntended(const PreparedCloud& cloud, const PoseFrame& frame, const
   q.reserve(cloud.size());
   for (const Eigen::Vector3f& p : cloud.points()) {
     if ((p - pivot).dot(approach) < -depth || p.z() < low) continue;
+    if (!params.pivotAllowed(p.cast<double>())) continue;  // another object than the one the caller wants
     q.emplace_back((p - pivot).dot(a1), (p - pivot).dot(a2));
   }
   std::vector<uint32_t> order(q.size());
@@ -131,6 +146,8 @@ std::string validate(const SearchParams& p) {
   if (!(p.recentre_max_shift > 0)) return "recentre_max_shift must be > 0 m";
   if (!(p.max_advance >= 0 && p.max_advance <= 0.5)) return "max_advance must be in [0, 0.5] m";
   if (!(p.advance_step > 0 && p.advance_step <= 0.1)) return "advance_step must be in (0, 0.1] m";
+  if (!p.pivot_region.isEmpty() && !(p.pivot_region.min().allFinite() && p.pivot_region.max().allFinite()))
+    return "pivot_region must have finite corners";
   return {};
 }
 
@@ -224,7 +241,8 @@ bool descentStep(GraspEvaluator& ev, const SearchParams& params, GraspResult& cu
     bool allowed[4];
     fresh.clear();
     for (int p = 0; p < 4; ++p) {
-      allowed[p] = params.yawAllowed(probe[p].yaw);
+      allowed[p] =
+          params.yawAllowed(probe[p].yaw) && params.pivotAllowed(ev.frame().pivotWorld() + probe[p].translation);
       if (allowed[p] && !memo.find(probe[p])) fresh.push_back(probe[p]);
     }
     ev.evaluateSameYaw(fresh, features);
@@ -267,7 +285,7 @@ SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& pa
   if (mode == SearchMode::kSinglePose) {
     GraspResult r = evaluateResult(ev, starts.front());
     r.pose = ev.frame().pose(r.offset);
-    r.viable = isViable(r.features, params);
+    r.viable = isViable(r.features, params) && params.pivotAllowed(ev.frame().pivotWorld());
     out.candidates_touching = r.features.touchesCloud() ? 1 : 0;
     out.results.push_back(r);
     out.evaluations = ev.evaluations() - evals_before;
@@ -285,6 +303,7 @@ SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& pa
     for (int k = 1; k <= advances && !r->features.touchesCloud(); ++k) {
       PoseOffset moved = s;
       moved.translation += k * params.advance_step * approach;
+      if (!params.pivotAllowed(ev.frame().pivotWorld() + moved.translation)) break;
       r = &memo.get(ev, moved);
     }
     if (r->features.touchesCloud()) live.push_back(*r);

@@ -238,6 +238,43 @@ TEST_F(ActionServerTest, YawWindowBoundsEveryResult) {
   }
 }
 
+TEST_F(ActionServerTest, TargetRegionBoundsEveryResult) {
+  Client client("adjust_grasp", true);
+  AdjustGraspGoal g = goal(AdjustGraspGoal::GLOBAL_SEARCH);
+  g.has_target_region = true;
+  g.target_min.x = 0.015;  // the intended pivot (x 0.01) is outside: every result must have moved into the box
+  g.target_min.y = -0.01;
+  g.target_min.z = 0.0;
+  g.target_max.x = 0.03;
+  g.target_max.y = 0.01;
+  g.target_max.z = 0.2;
+  auto r = send(client, g, actionlib::SimpleClientGoalState::SUCCEEDED);
+  ASSERT_FALSE(r->grasps.empty());
+  for (const auto& c : r->grasps) {
+    Eigen::Isometry3d pose;
+    tf2::fromMsg(c.pose.pose, pose);
+    const Eigen::Vector3d pivot = pose * kPivotG;
+    EXPECT_GE(pivot.x(), 0.015 - 1e-6) << pivot.transpose();
+    EXPECT_LE(pivot.x(), 0.03 + 1e-6) << pivot.transpose();
+    EXPECT_LE(std::abs(pivot.y()), 0.01 + 1e-6) << pivot.transpose();
+  }
+  // A region with no object: nothing viable, and the message says why.
+  g.target_min.x = 0.3;
+  g.target_max.x = 0.4;
+  r = send(client, g, actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(r->error_code, AdjustGraspResult::NO_VIABLE_GRASP);
+  EXPECT_NE(r->error_message.find("target region"), std::string::npos) << r->error_message;
+  // Corners the wrong way round, or not finite.
+  g.target_min.x = 0.05;
+  g.target_max.x = 0.0;
+  r = send(client, g, actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(r->error_code, AdjustGraspResult::INVALID_GOAL);
+  EXPECT_NE(r->error_message.find("target region"), std::string::npos) << r->error_message;
+  g.target_max.x = std::numeric_limits<double>::quiet_NaN();
+  r = send(client, g, actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(r->error_code, AdjustGraspResult::INVALID_GOAL);
+}
+
 TEST_F(ActionServerTest, PreemptionIsHonouredQuickly) {
   Client slow("slow/adjust_grasp", true);
   ASSERT_TRUE(slow.waitForServer(ros::Duration(20.0)));

@@ -250,6 +250,60 @@ TEST(Search, GlobalStartPosesSlideAlongTheApproachToAFacePastTheFingertips) {
   EXPECT_FALSE(validate(bad).empty());
 }
 
+TEST(Search, PivotRegionKeepsTheGraspOnTheAimedObjectBehindAnObstacle) {
+  // The paper's figure 7: the upright tea box, narrow side to the hand, and a soup can standing before it, off the
+  // approach line. Unbounded, the global search takes the can (nearer the intended grasp); with the box's region
+  // the grasp stays on the box, above the can.
+  Scene scene;
+  const Eigen::Vector3d box_size(0.13, 0.075, 0.16);
+  scene.shapes.push_back(boxOnTable(0.0, 0.0, 0.0, box_size));
+  const double can_x = -0.065 - 0.0225 - 0.0325, can_y = -0.05, can_d = 0.065, can_h = 0.10;
+  scene.shapes.push_back(cylinderOnTable(can_x, can_y, can_d, can_h));
+  const GripperModel model;
+  const double fingertips_past_pivot = model.box(BoxId::kSpace).max.x() - kPivotG.x();
+  // Fingertips 6 cm above the table and 2.5 cm short of the box's near face, the can's middle level with the
+  // pivot: the simulated side pregrasp's grasp (pick_executive's side_standoff) in the obstacle scene.
+  const Eigen::Vector3d pivot(-0.065 - 0.025 - fingertips_past_pivot, 0.0, 0.06);
+  const auto onCan = [&](const Eigen::Vector3d& p) {
+    return p.z() < can_h && std::hypot(p.x() - can_x, p.y() - can_y) < 0.5 * can_d + 0.02;
+  };
+  const SearchRun unbounded = runSearch(scene, sideGrasp(pivot, 0.0), SearchMode::kGlobal);
+  ASSERT_FALSE(unbounded.outcome.results.empty());
+  const Eigen::Vector3d first = unbounded.outcome.results.front().pose * kPivotG;
+  EXPECT_TRUE(onCan(first)) << "the unbounded search must take the can for this test to show anything: "
+                            << first.transpose();
+
+  SearchParams params;
+  const double margin = 0.015;
+  params.pivot_region = Eigen::AlignedBox3d(Eigen::Vector3d(-0.065 - margin, -0.0375 - margin, 0.0),
+                                            Eigen::Vector3d(0.065 + margin, 0.0375 + margin, 0.16 + margin));
+  EXPECT_TRUE(validate(params).empty());
+  const SearchRun run = runSearch(scene, sideGrasp(pivot, 0.0), SearchMode::kGlobal, params);
+  ASSERT_FALSE(run.outcome.results.empty());
+  for (const GraspResult& r : run.outcome.results) {
+    const Eigen::Vector3d p = r.pose * kPivotG;
+    EXPECT_TRUE(params.pivot_region.contains(p)) << p.transpose();
+    EXPECT_FALSE(onCan(p)) << p.transpose();
+  }
+  const GraspResult& best = run.outcome.results.front();
+  EXPECT_EQ(best.features.collision_points, 0u);
+  EXPECT_GT(best.features.target_points, 20u);
+  // Above the can: the fingers clear its top.
+  EXPECT_GT((best.pose * kPivotG).z(), can_h) << (best.pose * kPivotG).transpose();
+
+  // The local search from the region's grasp stays in it too; a single pose outside it is not viable.
+  const SearchRun local = runSearch(scene, best.pose, SearchMode::kLocal, params);
+  ASSERT_FALSE(local.outcome.results.empty());
+  EXPECT_TRUE(params.pivot_region.contains(local.outcome.results.front().pose * kPivotG));
+  const SearchRun can = runSearch(scene, unbounded.outcome.results.front().pose, SearchMode::kSinglePose, params);
+  ASSERT_EQ(can.outcome.results.size(), 1u);
+  EXPECT_FALSE(can.outcome.results.front().viable);
+
+  SearchParams bad;
+  bad.pivot_region = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, std::nan(""), 0.1));
+  EXPECT_FALSE(validate(bad).empty());
+}
+
 TEST(Search, RecentringMovesTheGridOntoTheNearestObject) {
   // A can 11 cm off the pregrasp, another 20 cm off the other way: the grid moves onto the nearer one only.
   Scene scene;

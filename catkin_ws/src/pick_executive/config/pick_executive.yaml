@@ -32,6 +32,10 @@ local_replans: 1                 # LOCAL_SEARCH finding no viable grasp on the c
                                  # GLOBAL_SEARCH on that look, the move to its pregrasp and one more look and local
                                  # search, this many times (0-3; ours: the paper's pickup fails there)
 
+# --- AIMED_OBJECT target (Pickup.action's target; README "Aimed target") ---
+target_margin: 0.015             # the aimed-at head cluster's bounds grown by this bound the grasp point (0-0.1)
+target_max_offset: 0.2           # a cluster farther than this from the aim (horizontal) is not the aimed one (> 0)
+
 # --- Verdict ---
 finger_joints: [r_gripper_l_finger_joint, r_gripper_r_finger_joint]  # gap = sum of these joint_states positions
 empty_gap: 0.0                   # gap of the closed, empty gripper

@@ -159,4 +159,22 @@ std::pair<double, double> squeezeYawWindow(const Eigen::Isometry3d& grasp, const
   return {-max_angle - d, max_angle - d};
 }
 
+int aimedCluster(const std::vector<TabletopCluster>& clusters, const Eigen::Vector2d& aim, double max_offset) {
+  int best = -1;
+  double best_gap = 0, best_centre = 0;
+  for (size_t i = 0; i < clusters.size(); ++i) {
+    const TabletopCluster& c = clusters[i];
+    const Eigen::Vector2d nearest = aim.cwiseMax(c.min.head<2>()).cwiseMin(c.max.head<2>());
+    const double gap = (nearest - aim).norm();
+    const double centre = (c.centroid.head<2>() - aim).norm();
+    if (gap > max_offset) continue;
+    if (best < 0 || gap < best_gap - 1e-3 || (gap < best_gap + 1e-3 && centre < best_centre)) {
+      best = static_cast<int>(i);
+      best_gap = gap;
+      best_centre = centre;
+    }
+  }
+  return best;
+}
+
 }  // namespace pick_executive

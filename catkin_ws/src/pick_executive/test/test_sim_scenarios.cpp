@@ -1,9 +1,10 @@
 // The pick executive on the whole simulated stack, one scene after another (rostest: test/sim_scenarios.test):
-// a SIDE pickup of the upright tea box (up to three tries), a pregrasp that looks past the table's edge (ends at the
-// first search, no hang), clear_table on a three-object scene (all three end in the bin), and clear_table with AUTO
-// pregrasps from the head cloud on objects beyond the fixed pregrasp's reach, and the paper's figure 2 (a grasp
-// planned on the head's view collides with a part the head cannot see; planned on the multi-view map it does not). The
-// simulator's ground truth (get_object_poses) judges the outcome; the executive never sees it.
+// a SIDE pickup of the upright tea box (up to three tries), the same behind a soup can with AIMED_OBJECT (the box is
+// taken, not the can), a pregrasp that looks past the table's edge (ends at the first search, no hang), clear_table on
+// a three-object scene (all three end in the bin), and clear_table with AUTO pregrasps from the head cloud on objects
+// beyond the fixed pregrasp's reach, and the paper's figure 2 (a grasp planned on the head's view collides with a part
+// the head cannot see; planned on the multi-view map it does not). The simulator's ground truth (get_object_poses)
+// judges the outcome; the executive never sees it.
 #include <actionlib/client/simple_action_client.h>
 #include <grasp_adjust/AdjustGraspAction.h>
 #include <grasp_adjust/gripper_model.h>
@@ -117,6 +118,48 @@ TEST_F(SimScenarios, SidePickupLiftsTheUprightTeaBox) {
   const auto& q = r->chosen_grasp.pose.orientation;
   const double gx_z = 2.0 * (q.x * q.z - q.w * q.y);  // z component of the rotation's first column
   EXPECT_LT(std::abs(gx_z), std::sqrt(0.5)) << "not a side grasp";
+}
+
+TEST_F(SimScenarios, AimedSidePickupTakesTheTeaBoxNotTheCanBeforeIt) {
+  // The paper's figure 7: a soup can stands before the tea box the side pregrasp is aimed at. With ANY_OBJECT the
+  // searches took the can in 26 of 30 trials (2026-12-17); with AIMED_OBJECT the grasp must stay on the box. One
+  // aimed pickup succeeds about 2 in 3 (20 of 30 on 2026-12-18: the others miss or meet the can on a straight move),
+  // so up to three tries (scene loaded afresh), as for the plain side pickup above; taking the can fails at once.
+  constexpr int kTries = 3;
+  pick_executive::PickupResultConstPtr r;
+  GetObjectPoses::Response before, after;
+  for (int k = 1; k <= kTries; ++k) {
+    load("tea_box_side_obstacle.yaml");
+    before = groundTruth();
+    pick_executive::PickupGoal goal;
+    goal.pregrasp = pick_executive::PickupGoal::SIDE;
+    goal.target = pick_executive::PickupGoal::AIMED_OBJECT;
+    goal.use_global = true;
+    goal.use_reactive = true;
+    goal.lift_height = 0.1;
+    ASSERT_TRUE(sendAndWait(pickup_, goal, 240)) << "no result within 240 s";
+    r = pickup_.getResult();
+    after = groundTruth();
+    std::printf("  aimed side pickup %d of at most %d:\n", k, kTries);
+    printPhases(*r);
+    for (size_t i = 0; i < after.names.size(); ++i) {
+      if (after.names[i] != "tea_box") {
+        ASSERT_LT(after.poses[i].position.z - before.poses[i].position.z, 0.02) << after.names[i] << " was taken";
+      }
+    }
+    if (r->success) break;
+  }
+  EXPECT_TRUE(r->success) << kTries << " aimed side pickups failed, the last: " << r->error_message;
+  ASSERT_EQ(before.names.size(), after.names.size());
+  for (size_t i = 0; i < after.names.size(); ++i) {
+    const double rise = after.poses[i].position.z - before.poses[i].position.z;
+    if (after.names[i] == "tea_box") {
+      EXPECT_NEAR(rise, 0.1, 0.03) << "the tea box did not rise with the hand";
+    } else {
+      EXPECT_LT(rise, 0.02) << after.names[i] << " rose: the wrong object was taken";
+      EXPECT_EQ(after.location[i], GetObjectPoses::Response::ON_TABLE) << after.names[i];
+    }
+  }
 }
 
 TEST_F(SimScenarios, PregraspLookingPastTheTableEndsAtTheFirstSearch) {

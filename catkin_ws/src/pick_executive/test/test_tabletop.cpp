@@ -74,6 +74,35 @@ TEST(Tabletop, SliversComeAfterTheWellSeenObjects) {
   EXPECT_FALSE(nearest.validate().empty());
 }
 
+TEST(Tabletop, AimedClusterIsTheOneSpanningTheAimNotTheNearerCentroid) {
+  // The paper's figure 7 as the head sees it: the upright tea box (13 x 7.5 cm) whose middle lies 4 cm past the
+  // workspace centre, and the soup can standing before it, off the side pregrasp's line.
+  Workspace ws;
+  pcl::PointCloud<pcl::PointXYZ> cloud = table();
+  addBox(cloud, 0.64, 0.0, 0.13, 0.075, 0.16, 0.0);
+  addBox(cloud, 0.52, -0.05, 0.065, 0.065, 0.10, 0.0);
+  const auto clusters = segmentTabletop(cloud, ws, TabletopParams());
+  ASSERT_EQ(clusters.size(), 2u);
+  const Eigen::Vector2d centre = ws.centre;
+  const int box = aimedCluster(clusters, centre, 0.2);
+  ASSERT_GE(box, 0);
+  EXPECT_NEAR(clusters[box].centroid.x(), 0.64, 0.01);
+  // Aimed at a point between them but nearer the can's bounds: the can.
+  const int can = aimedCluster(clusters, Eigen::Vector2d(0.56, -0.05), 0.2);
+  ASSERT_GE(can, 0);
+  EXPECT_NEAR(clusters[can].centroid.x(), 0.52, 0.01);
+  // Inside both bounds (they overlap in no real scene, but ties are decided): the nearer centroid.
+  std::vector<TabletopCluster> two(2);
+  two[0].min = Eigen::Vector3d(0.0, 0.0, 0.0), two[0].max = Eigen::Vector3d(0.2, 0.2, 0.1);
+  two[0].centroid = Eigen::Vector3d(0.1, 0.1, 0.05);
+  two[1].min = Eigen::Vector3d(0.05, 0.05, 0.0), two[1].max = Eigen::Vector3d(0.08, 0.08, 0.1);
+  two[1].centroid = Eigen::Vector3d(0.065, 0.065, 0.05);
+  EXPECT_EQ(aimedCluster(two, Eigen::Vector2d(0.06, 0.06), 0.2), 1);
+  // Nothing within reach, or nothing at all.
+  EXPECT_EQ(aimedCluster(clusters, Eigen::Vector2d(1.2, 0.0), 0.2), -1);
+  EXPECT_EQ(aimedCluster({}, centre, 0.2), -1);
+}
+
 TEST(Tabletop, EmptyTableAndOutOfRegionGiveNothing) {
   Workspace ws;
   EXPECT_TRUE(segmentTabletop(table(), ws, TabletopParams()).empty());

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 namespace grasp_adjust {
 
@@ -133,7 +134,7 @@ void AdjustGraspServer::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
 AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& pose_msg,
                                               const sensor_msgs::PointCloud2& goal_cloud, const ros::Time& cloud_stamp,
                                               SearchMode mode, bool has_table, double table_height,
-                                              const ProgressCallback& progress, double min_yaw, double max_yaw) {
+                                              const ProgressCallback& progress, const Limits& limits) {
   Job job;
   auto fail = [&job](int32_t code, const std::string& message) {
     job.code = code;
@@ -171,12 +172,19 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     return fail(AdjustGraspResult::INVALID_GOAL, "table_height is not finite");
   // Infinite ends are the unbounded search; finite ones must lie within a turn either way.
   const auto bad_end = [](double yaw) { return std::isnan(yaw) || (std::isfinite(yaw) && std::abs(yaw) > M_PI); };
-  if (bad_end(min_yaw) || bad_end(max_yaw) || !(min_yaw <= max_yaw))
-    return fail(AdjustGraspResult::INVALID_GOAL, "yaw window [" + std::to_string(min_yaw) + ", " +
-                                                     std::to_string(max_yaw) +
+  if (bad_end(limits.min_yaw) || bad_end(limits.max_yaw) || !(limits.min_yaw <= limits.max_yaw))
+    return fail(AdjustGraspResult::INVALID_GOAL, "yaw window [" + std::to_string(limits.min_yaw) + ", " +
+                                                     std::to_string(limits.max_yaw) +
                                                      "] rad: need min_yaw <= max_yaw, both in [-pi, pi]");
-  search_params.min_yaw = min_yaw;
-  search_params.max_yaw = max_yaw;
+  search_params.min_yaw = limits.min_yaw;
+  search_params.max_yaw = limits.max_yaw;
+  if (limits.has_target && !(limits.target.min().allFinite() && limits.target.max().allFinite() &&
+                             (limits.target.min().array() <= limits.target.max().array()).all())) {
+    std::ostringstream m;
+    m << "target region [" << limits.target.min().transpose() << "] to [" << limits.target.max().transpose()
+      << "]: need finite corners, target_min <= target_max on every axis";
+    return fail(AdjustGraspResult::INVALID_GOAL, m.str());
+  }
 
   if (goal_cloud.width * goal_cloud.height > 0) {
     // The goal's cloud is only read here; an aliasing pointer with a no-op deleter avoids copying it.
@@ -243,6 +251,13 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     *ev = std::make_unique<GraspEvaluator>(model_, c, f, eval_params);
     return search(**ev, mode, search_params, progress);
   };
+  if (limits.has_target) {
+    // The box bounding the region's corners in the working frame (the same box when the frames share their axes).
+    search_params.pivot_region.setEmpty();
+    for (int corner = 0; corner < 8; ++corner)
+      search_params.pivot_region.extend(world_from_pose_frame *
+                                        limits.target.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+  }
   const PoseFrame frame(world_from_pose_frame * pose_in, model_.box(BoxId::kTarget).centre().cast<double>());
   const PreparedCloud::Ptr prepared = crop(frame);
   job.prepared = ros::WallTime::now();
@@ -285,7 +300,8 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
                 "no viable grasp: " + std::to_string(job.outcome.candidates_touching) + " of " +
                     std::to_string(job.outcome.candidates) + " start poses touch the cloud (" +
                     std::to_string(prepared->size()) +
-                    " points within reach), and no descent ended with points in the hand and no collision" + recentred);
+                    " points within reach), and no descent ended with points in the hand and no collision" +
+                    (limits.has_target ? " with its grasp point in the target region" : "") + recentred);
   }
   return job;
 }
@@ -326,10 +342,17 @@ void AdjustGraspServer::execute(const AdjustGraspGoalConstPtr& goal) {
     }
     return true;
   };
-  const double inf = std::numeric_limits<double>::infinity();
-  Job job =
-      run(goal->intended_pose, goal->cloud, goal->cloud_stamp, static_cast<SearchMode>(goal->mode), goal->has_table,
-          goal->table_height, progress, goal->limit_yaw ? goal->min_yaw : -inf, goal->limit_yaw ? goal->max_yaw : inf);
+  Limits limits;
+  if (goal->limit_yaw) {
+    limits.min_yaw = goal->min_yaw;
+    limits.max_yaw = goal->max_yaw;
+  }
+  limits.has_target = goal->has_target_region;
+  const auto& lo = goal->target_min;
+  const auto& hi = goal->target_max;
+  limits.target = Eigen::AlignedBox3d(Eigen::Vector3d(lo.x, lo.y, lo.z), Eigen::Vector3d(hi.x, hi.y, hi.z));
+  Job job = run(goal->intended_pose, goal->cloud, goal->cloud_stamp, static_cast<SearchMode>(goal->mode),
+                goal->has_table, goal->table_height, progress, limits);
   const ros::Time stamp = ros::Time::now();
   result.error_code = job.code;
   result.error_message = job.message;
@@ -357,7 +380,8 @@ void AdjustGraspServer::execute(const AdjustGraspGoalConstPtr& goal) {
 }
 
 bool AdjustGraspServer::score(ScoreGrasp::Request& req, ScoreGrasp::Response& res) {
-  Job job = run(req.pose, req.cloud, ros::Time(), SearchMode::kSinglePose, req.has_table, req.table_height, {});
+  Job job =
+      run(req.pose, req.cloud, ros::Time(), SearchMode::kSinglePose, req.has_table, req.table_height, {}, Limits());
   res.error_code = job.code;
   res.error_message = job.message;
   if (job.code == AdjustGraspResult::SUCCESS) {

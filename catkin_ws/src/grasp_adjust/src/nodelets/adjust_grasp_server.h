@@ -52,13 +52,19 @@ class AdjustGraspServer {
   void reconfigure(AdjustGraspConfig& config, uint32_t level);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
-  /// Validates input, transforms, prepares and searches. @p progress may be empty. The yaw window (rad) narrows
-  /// the node's SearchParams for this search only (AdjustGrasp.action's limit_yaw).
+  /// What a goal narrows of the node's SearchParams, for its own search only (AdjustGrasp.action).
+  struct Limits {
+    double min_yaw = -std::numeric_limits<double>::infinity();  ///< rad, limit_yaw's window
+    double max_yaw = std::numeric_limits<double>::infinity();
+    bool has_target = false;     ///< has_target_region
+    Eigen::AlignedBox3d target;  ///< target_min, target_max in the intended pose's frame
+  };
+
+  /// Validates input, transforms, prepares and searches. @p progress may be empty.
   /// An empty @p goal_cloud means a received one: stamped @p cloud_stamp if that is non-zero, else the latest.
   Job run(const geometry_msgs::PoseStamped& pose, const sensor_msgs::PointCloud2& goal_cloud,
           const ros::Time& cloud_stamp, SearchMode mode, bool has_table, double table_height,
-          const ProgressCallback& progress, double min_yaw = -std::numeric_limits<double>::infinity(),
-          double max_yaw = std::numeric_limits<double>::infinity());
+          const ProgressCallback& progress, const Limits& limits);
   void publishVisuals(const Job& job, const ros::Time& stamp);
 
   ros::NodeHandle nh_, pnh_;

@@ -58,6 +58,13 @@ std::vector<TabletopCluster> segmentTabletop(const pcl::PointCloud<pcl::PointXYZ
                                              const TabletopParams& params);
 
 /**
+ * @brief Index in @p clusters of the one a pregrasp aimed at @p aim (horizontal, gravity-aligned frame) means: the
+ * nearest to it, by the horizontal distance from @p aim to the cluster's bounds (0 when they span it), ties within
+ * 1 mm going to the nearer centroid; -1 if none lies within @p max_offset.
+ */
+int aimedCluster(const std::vector<TabletopCluster>& clusters, const Eigen::Vector2d& aim, double max_offset);
+
+/**
  * @brief A top pregrasp aimed at @p cluster: Gx straight down over its centroid, Gy along its minor axis (the fingers
  * close across its narrow side; of the two signs, the one nearer the fixed top pregrasp's Gy), and the fingertips
  * @p backoff above the grasp, whose fingertips reach @p depth below the cluster's top but stay @p min_above_table

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace pick_executive {
@@ -180,6 +181,14 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     auto_clearance_points_ = 5;
     auto_squeeze_elongation_ = 1.5;
     auto_squeeze_max_angle_ = M_PI / 6;
+  }
+  // AIMED_OBJECT targets.
+  pnh_.param("target_margin", target_margin_, target_margin_);
+  pnh_.param("target_max_offset", target_max_offset_, target_max_offset_);
+  if (!(target_margin_ >= 0 && target_margin_ < 0.1) || !(target_max_offset_ > 0)) {
+    ROS_ERROR("pick_executive: ~target_margin must be in [0, 0.1) m and ~target_max_offset > 0 m; using 0.015 and 0.2");
+    target_margin_ = 0.015;
+    target_max_offset_ = 0.2;
   }
   // Multi-view (issue 8): the map of a pickup's views and the hand filter applied to every view.
   pnh_.param("multi_view_arc", view_arc_, view_arc_);
@@ -410,7 +419,6 @@ PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const r
       std::lock_guard<std::mutex> lock(*guard);
       if (*latest && (*latest)->header.stamp > after) {
         *cloud = *latest;
-        topic_cloud_ = *latest;
         cloud_arrival_ = *arrival;
         return {};
       }
@@ -427,7 +435,9 @@ PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const r
 
 PickExecutive::Status PickExecutive::sense(const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud) {
   baseline_after_ = after;  // the hand stays here until the grasp: its pads' baseline is taken then (padBaselines)
-  return waitCloud("cloud", after, cloud);
+  const Status s = waitCloud("cloud", after, cloud);
+  if (s.ok()) topic_cloud_ = *cloud;  // the gripper camera's cloud as it came: adjust() may name it by its stamp
+  return s;
 }
 
 PickExecutive::Status PickExecutive::padBaselines() {
@@ -465,6 +475,16 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   grasp_adjust::AdjustGraspGoal goal;
   goal.intended_pose = intended;
   goal.intended_pose.header.stamp = ros::Time(0);  // latest transform: the frames involved are static
+  if (have_target_) {
+    // The region is in frame_, and the goal's region is read in the intended pose's frame.
+    Eigen::Isometry3d pose;
+    const Status s = inFrame(intended, PickupResult::NO_VIABLE_GRASP, "intended grasp", &pose);
+    if (!s.ok()) return s;
+    goal.intended_pose = toMsg(pose, frame_);
+    goal.has_target_region = true;
+    goal.target_min = tf2::toMsg(Eigen::Vector3d(target_region_.min()));
+    goal.target_max = tf2::toMsg(Eigen::Vector3d(target_region_.max()));
+  }
   goal.mode = mode;
   // The fresh cloud is named in the goal: the server's own latest cloud might still be the one from before the move.
   // A cloud as it came on our topic goes by its stamp (the server subscribes the same topic in the pipelines: no copy
@@ -656,30 +676,10 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
   const std::string e = workspace_.validate();
   if (!e.empty()) return {PickupResult::INVALID_GOAL, e};
   have_auto_target_ = false;
-  sensor_msgs::PointCloud2ConstPtr msg;
-  Status s = waitCloud("head_cloud", ros::Time::now(), &msg);
-  if (!s.ok()) return s;
-  sensor_msgs::PointCloud2 world;
-  try {
-    const auto t = tf_buffer_->lookupTransform(frame_, msg->header.frame_id, msg->header.stamp, ros::Duration(1.0));
-    tf2::doTransform(*msg, world, t);  // a copy: the message is shared
-  } catch (const tf2::TransformException& ex) {
-    return {PickupResult::NOTHING_SEEN, std::string("head cloud: no transform to ") + frame_ + ": " + ex.what()};
-  }
   pcl::PointCloud<pcl::PointXYZ> cloud;
-  pcl::fromROSMsg(world, cloud);
-  // The hand is in the head's view: at carry height its fingertips hang 31 cm above the table, within the objects'
-  // heights, and were taken for an object (a 2 cm wide cluster of 40-60 points, aimed at in vain). Its own points go
-  // before the segmentation and before the clearance check below.
-  try {
-    const Eigen::Isometry3f hand_from_frame =
-        tf2::transformToEigen(tf_buffer_->lookupTransform(hand_frame_, frame_, msg->header.stamp, ros::Duration(1.0)))
-            .cast<float>();
-    grasp_adjust::removeHandPoints(cloud, hand_model_, hand_from_frame, static_cast<float>(hand_padding_));
-  } catch (const tf2::TransformException& ex) {
-    ROS_WARN_THROTTLE(5.0, "pick_executive: AUTO: hand not removed from the head cloud (%s)", ex.what());
-  }
-  const std::vector<TabletopCluster> clusters = segmentTabletop(cloud, workspace_, tabletop_);
+  std::vector<TabletopCluster> clusters;
+  const Status s = headClusters(&clusters, &cloud);
+  if (!s.ok()) return s;
   // What the hand may meet on its way down to a pregrasp: the objects (the heights segmentTabletop takes).
   pcl::PointCloud<pcl::PointXYZ> obstacles;
   for (const auto& p : cloud) {
@@ -705,6 +705,7 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
     *pregrasp = toMsg(clear.pose, frame_);
     pregrasp->header.stamp = ros::Time::now();
     auto_target_ = c.centroid;
+    auto_cluster_ = c;
     have_auto_target_ = true;
     // A cluster wider than the opening is not squeezed across as a whole (two objects merged, or one too wide):
     // its narrow axis says nothing of the part a grasp can hold.
@@ -722,16 +723,96 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
                                           (clusters.empty() ? "" : ", all given up after failed pickups")};
 }
 
+PickExecutive::Status PickExecutive::headClusters(std::vector<TabletopCluster>* clusters,
+                                                  pcl::PointCloud<pcl::PointXYZ>* cloud) {
+  sensor_msgs::PointCloud2ConstPtr msg;
+  const Status s = waitCloud("head_cloud", ros::Time::now(), &msg);
+  if (!s.ok()) return s;
+  sensor_msgs::PointCloud2 world;
+  try {
+    const auto t = tf_buffer_->lookupTransform(frame_, msg->header.frame_id, msg->header.stamp, ros::Duration(1.0));
+    tf2::doTransform(*msg, world, t);  // a copy: the message is shared
+  } catch (const tf2::TransformException& ex) {
+    return {PickupResult::NOTHING_SEEN, std::string("head cloud: no transform to ") + frame_ + ": " + ex.what()};
+  }
+  pcl::fromROSMsg(world, *cloud);
+  // The hand is in the head's view: at carry height its fingertips hang 31 cm above the table, within the objects'
+  // heights, and were taken for an object (a 2 cm wide cluster of 40-60 points, aimed at in vain). Its own points go
+  // before the segmentation (and before AUTO's check of the hand's way down).
+  try {
+    const Eigen::Isometry3f hand_from_frame =
+        tf2::transformToEigen(tf_buffer_->lookupTransform(hand_frame_, frame_, msg->header.stamp, ros::Duration(1.0)))
+            .cast<float>();
+    grasp_adjust::removeHandPoints(*cloud, hand_model_, hand_from_frame, static_cast<float>(hand_padding_));
+  } catch (const tf2::TransformException& ex) {
+    ROS_WARN_THROTTLE(5.0, "pick_executive: hand not removed from the head cloud (%s)", ex.what());
+  }
+  *clusters = segmentTabletop(*cloud, workspace_, tabletop_);
+  return {};
+}
+
+PickExecutive::Status PickExecutive::aimTarget(const PickupGoal& goal, const geometry_msgs::PoseStamped& pregrasp) {
+  have_target_ = false;
+  if (goal.target == PickupGoal::ANY_OBJECT) return {};
+  if (goal.pregrasp == PickupGoal::AUTO) return targetCluster(auto_cluster_);  // the cluster its pregrasp aimed at
+  // TOP and SIDE point at the workspace centre; a given pregrasp at its own grasp's fingertips.
+  if (goal.pregrasp != PickupGoal::GIVEN) return targetNear(workspace_.centre);
+  Eigen::Isometry3d pose;
+  const Status s = inFrame(pregrasp, PickupResult::INVALID_GOAL, "AIMED_OBJECT: given_pregrasp", &pose);
+  if (!s.ok()) return s;
+  return targetNear((backOff(pose, -backoff_) * Eigen::Vector3d(workspace_.fingertip_offset, 0, 0)).head<2>());
+}
+
+PickExecutive::Status PickExecutive::inFrame(const geometry_msgs::PoseStamped& pose, int32_t code,
+                                             const std::string& what, Eigen::Isometry3d* out) const {
+  if (pose.header.frame_id == frame_) {
+    *out = fromMsg(pose.pose);
+    return {};
+  }
+  try {  // the frames involved are static (pregrasps, grasps): the latest transform
+    *out = tf2::transformToEigen(
+               tf_buffer_->lookupTransform(frame_, pose.header.frame_id, ros::Time(0), ros::Duration(1.0))) *
+           fromMsg(pose.pose);
+    return {};
+  } catch (const tf2::TransformException& ex) {
+    return {code, what + ": no transform from '" + pose.header.frame_id + "' to " + frame_ + ": " + ex.what()};
+  }
+}
+
+PickExecutive::Status PickExecutive::targetNear(const Eigen::Vector2d& aim) {
+  have_target_ = false;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  std::vector<TabletopCluster> clusters;
+  const Status s = headClusters(&clusters, &cloud);
+  if (!s.ok()) return {s.code, "AIMED_OBJECT: " + s.message};
+  const int i = aimedCluster(clusters, aim, target_max_offset_);
+  if (i < 0) {
+    char m[200];
+    std::snprintf(m, sizeof(m), "AIMED_OBJECT: the head sees %zu objects, none within %.2f m of the aim (%.3f, %.3f)",
+                  clusters.size(), target_max_offset_, aim.x(), aim.y());
+    return {PickupResult::NOTHING_SEEN, m};
+  }
+  return targetCluster(clusters[i]);
+}
+
+PickExecutive::Status PickExecutive::targetCluster(const TabletopCluster& target) {
+  const Eigen::Vector3d grow = Eigen::Vector3d::Constant(target_margin_);
+  target_region_ = Eigen::AlignedBox3d(target.min - grow, target.max + grow);
+  have_target_ = true;
+  ROS_INFO(
+      "pick_executive: AIMED_OBJECT: the grasp point stays within (%.3f, %.3f, %.3f)-(%.3f, %.3f, %.3f), the "
+      "bounds of the head's %zu-point object at (%.3f, %.3f) grown by %.3f m",
+      target_region_.min().x(), target_region_.min().y(), target_region_.min().z(), target_region_.max().x(),
+      target_region_.max().y(), target_region_.max().z(), target.points, target.centroid.x(), target.centroid.y(),
+      target_margin_);
+  return {};
+}
+
 PickExecutive::Status PickExecutive::lookAround(const geometry_msgs::PoseStamped& pregrasp_msg, int count,
                                                 sensor_msgs::PointCloud2ConstPtr* fused) {
-  Eigen::Isometry3d pose;
-  try {  // GIVEN may be in any frame; the map and the views are in frame_
-    pose = tf2::transformToEigen(
-               tf_buffer_->lookupTransform(frame_, pregrasp_msg.header.frame_id, ros::Time(0), ros::Duration(1.0))) *
-           fromMsg(pregrasp_msg.pose);
-  } catch (const tf2::TransformException& e) {
-    return {PickupResult::INVALID_GOAL, "multi-view: pregrasp not transformable to " + frame_ + ": " + e.what()};
-  }
+  Eigen::Isometry3d pose;  // GIVEN may be in any frame; the map and the views are in frame_
+  const Status framed = inFrame(pregrasp_msg, PickupResult::INVALID_GOAL, "multi-view: pregrasp", &pose);
+  if (!framed.ok()) return framed;
   // The views swing about the point the pregrasp looks at: its grasp's fingertips.
   const Eigen::Vector3d target = backOff(pose, -(backoff_ + workspace_.fingertip_offset)).translation();
   grasp_adjust::FusionParams fp;
@@ -814,8 +895,12 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
   if (!std::isfinite(lift) || lift < 0 || lift > max_lift_)
     return {PickupResult::INVALID_GOAL,
             "lift_height " + std::to_string(goal.lift_height) + " outside [0, " + std::to_string(max_lift_) + "] m"};
+  if (goal.target > PickupGoal::AIMED_OBJECT)
+    return {PickupResult::INVALID_GOAL,
+            "unknown target " + std::to_string(goal.target) + " (ANY_OBJECT 0, AIMED_OBJECT 1)"};
   geometry_msgs::PoseStamped pregrasp;
   Status s = pregraspOf(goal, &pregrasp);
+  if (s.ok()) s = aimTarget(goal, pregrasp);  // kept for the regrasps: the hand may hide the object from the head then
   if (!s.ok()) return s;
   s = ensureClients(goal.use_reactive);
   if (!s.ok()) return s;
@@ -835,6 +920,15 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
              regrasps_);
     if (regrasp == 0) missed_first = s.message;
     pregrasp = toMsg(backOff(fromMsg(result->chosen_grasp.pose), backoff_), result->chosen_grasp.header.frame_id);
+    Eigen::Isometry3d missed_grasp;
+    if (have_target_ && inFrame(result->chosen_grasp, PickupResult::NO_VIABLE_GRASP, "", &missed_grasp).ok()) {
+      // The miss may have pushed the object out of its region: the head looks again, for the object nearest the
+      // missed grasp's fingertips (the hand's own points are left out of the head cloud).
+      const Status t = targetNear((missed_grasp * Eigen::Vector3d(workspace_.fingertip_offset, 0, 0)).head<2>());
+      if (!t.ok())
+        return {t.code,
+                t.message + " (before regrasp " + std::to_string(regrasp + 1) + ", after: " + missed_first + ")"};
+    }
   }
 }
 

@@ -84,6 +84,18 @@ class PickExecutive {
   Status pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp);
   /// AUTO: the head cloud's tabletop clusters (nearest the workspace centre first) minus the given-up ones.
   Status autoPregrasp(geometry_msgs::PoseStamped* pregrasp);
+  /// A fresh head cloud in frame_ without the hand's own points (@p cloud) and its tabletop clusters.
+  Status headClusters(std::vector<TabletopCluster>* clusters, pcl::PointCloud<pcl::PointXYZ>* cloud);
+  /// The goal's target (Pickup.action's target): for AIMED_OBJECT, target_region_ from the aimed-at head cluster;
+  /// NOTHING_SEEN if the head sees none there.
+  Status aimTarget(const PickupGoal& goal, const geometry_msgs::PoseStamped& pregrasp);
+  /// @p pose in frame_ (tf's latest transform if its frame differs), or @p code with @p what in the message.
+  Status inFrame(const geometry_msgs::PoseStamped& pose, int32_t code, const std::string& what,
+                 Eigen::Isometry3d* out) const;
+  /// target_region_ from a fresh head cloud's cluster nearest @p aim (x, y in frame_; aimedCluster).
+  Status targetNear(const Eigen::Vector2d& aim);
+  /// target_region_: @p target's bounds grown by ~target_margin.
+  Status targetCluster(const TabletopCluster& target);
   /// Waits (wall time, cloud_timeout) for a cloud on @p topic stamped after @p after; subscribed only meanwhile.
   /// The wall time the returned cloud arrived goes to cloud_arrival_.
   Status waitCloud(const std::string& topic, const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
@@ -161,6 +173,14 @@ class PickExecutive {
   double auto_squeeze_max_angle_ = M_PI / 6;
   bool have_squeeze_axis_ = false;  ///< this pickup's searches are bounded to squeeze along squeeze_axis_
   Eigen::Vector3d squeeze_axis_ = Eigen::Vector3d::UnitY();
+  TabletopCluster auto_cluster_;  ///< the cluster the last AUTO pregrasp aimed at
+  /// AIMED_OBJECT pickups (ours): the aimed-at cluster's bounds grown by this bound the searches' grasp point (the
+  /// head cloud's cluster tolerance: what lies farther off is another object) ...
+  double target_margin_ = 0.015;
+  /// ... and a cluster whose bounds lie farther than this from the aim (horizontal) is not the aimed one.
+  double target_max_offset_ = 0.2;
+  bool have_target_ = false;  ///< this pickup's searches keep the grasp point in target_region_ (frame_)
+  Eigen::AlignedBox3d target_region_;
   // Multi-view (config/pick_executive.yaml).
   double view_arc_ = 0.6;            ///< rad swept by the views (viewArc)
   bool view_head_ = true;            ///< the head cloud goes into the map first
