@@ -28,6 +28,9 @@ max_lift: 0.3                    # largest lift_height accepted
 regrasps: 1                      # after a physical miss (the grasp closed on nothing, or the object slipped out on
                                  # the lift) look and grasp again, this many times, from the missed grasp's pregrasp
                                  # (0-3; ours: the paper's pickup has one try; results count the GRASP phases)
+detour_blocked: true             # the straight move to a global search's new pregrasp stopped by a contact: back to
+                                 # where it started, up, and down to the new pregrasp from its entry point (ours: the
+                                 # paper moves straight; we have no motion planner)
 local_replans: 1                 # LOCAL_SEARCH finding no viable grasp on the closer look (use_global goals): a
                                  # GLOBAL_SEARCH on that look, the move to its pregrasp and one more look and local
                                  # search, this many times (0-3; ours: the paper's pickup fails there)
@@ -54,8 +57,11 @@ grasp_timeout: 120.0             # the whole reactive grasp
 state_timeout: 10.0              # joint_states / pressure after the lift, pressure baseline
 
 # --- clear_table ---
-bin_position: [0.6, -0.65, 0.8]  # where the held object (the point between the fingertips) is released: over the
-                                 # simulator's default bin (centre [0.6, -0.65], rim at 0.55 m), 25 cm above its rim
+bin_position: [0.6, -0.65, 0.63] # where the held object (the point between the fingertips) is released: over the
+                                 # simulator's default bin (centre [0.6, -0.65], 36 cm across, rim at 0.55 m), 8 cm
+                                 # above its rim, so a side grasp's palm stays over the rim and a top-grasped object
+                                 # hangs into the bin; the way down ends where the bin's floor or its pile stops it.
+                                 # (released 25 cm above the rim, 0-5 objects a run ended beside the bin)
 transfer_speed: 0.1              # m/s of the carrying moves (unguarded)
 carry_force: 60.0                # N, force limit of the carrying moves: a 0.37 kg can swinging in the hand pulls it
                                  # beyond the grasp's 20 N and the move would end BLOCKED; only a collision stops it

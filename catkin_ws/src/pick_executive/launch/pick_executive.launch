@@ -16,7 +16,7 @@
   <arg name="joint_states" default="joint_states"/>
   <arg name="frame" default="base_footprint" doc="gravity-aligned frame (z up) of the pregrasps"/>
   <arg name="workspace_centre" default="[0.6, 0.0]" doc="x, y the fixed pregrasps look at"/>
-  <arg name="bin_position" default="[0.6, -0.65, 0.8]" doc="clear_table releases objects here"/>
+  <arg name="bin_position" default="[0.6, -0.65, 0.63]" doc="clear_table releases objects here"/>
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="pick_executive" args="load pick_executive/pick_executive $(arg manager)"
         output="screen">

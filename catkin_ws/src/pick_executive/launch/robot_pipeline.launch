@@ -29,7 +29,7 @@
   <arg name="gripper_frame" default="r_gripper_palm_link" doc="frame G of the hand (Gx approach)"/>
   <arg name="table_height" default="0.75" doc="m, z of the table top in world_frame"/>
   <arg name="workspace_centre" default="[0.6, 0.0]" doc="x, y the fixed pregrasps look at, in world_frame"/>
-  <arg name="bin_position" default="[0.6, -0.65, 0.8]" doc="clear_table releases objects here, in world_frame"/>
+  <arg name="bin_position" default="[0.6, -0.65, 0.63]" doc="clear_table releases objects here, in world_frame"/>
   <arg name="move_action" default="move_gripper"/>
   <arg name="gripper_action" default="gripper_command"/>
   <arg name="pressure" default="/pressure/r_gripper_motor"/>

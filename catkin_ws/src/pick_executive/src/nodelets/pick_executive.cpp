@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 namespace pick_executive {
@@ -132,6 +131,7 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     ROS_ERROR("pick_executive: ~regrasps must be 0-3, not %d; using 1", regrasps_);
     regrasps_ = 1;
   }
+  pnh_.param("detour_blocked", detour_blocked_, detour_blocked_);
   pnh_.param("local_replans", local_replans_, local_replans_);
   if (local_replans_ < 0 || local_replans_ > 3) {
     ROS_ERROR("pick_executive: ~local_replans must be 0-3, not %d; using 1", local_replans_);
@@ -601,8 +601,10 @@ PickExecutive::Status PickExecutive::graspPlain(const grasp_adjust::GraspCandida
   return {};
 }
 
-PickExecutive::Status PickExecutive::verdict(const ros::Time& after, const std::string& when) {
+PickExecutive::Status PickExecutive::verdict(const ros::Time& after, const std::string& when, bool pads) {
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(state_timeout_);
+  HoldParams params = hold_;
+  params.require_pads = hold_.require_pads && pads;
   HoldEvidence ev;
   while (true) {
     bool gap_fresh = false, pressure_fresh = false;
@@ -617,7 +619,7 @@ PickExecutive::Status PickExecutive::verdict(const ros::Time& after, const std::
         ev.right_pad = padTouched(r_baseline_, pressure_.back()->r_finger_tip, pad_margin_);
       }
     }
-    if (gap_fresh && (pressure_fresh || !hold_.require_pads)) break;
+    if (gap_fresh && (pressure_fresh || !params.require_pads)) break;
     if (preemptRequested()) return {PickupResult::PREEMPTED, "preempted during the verdict"};
     if (ros::WallTime::now() > deadline) {
       return {gap_fresh ? PickupResult::TACTILE_FAILURE : PickupResult::MOTION_BLOCKED,
@@ -625,8 +627,11 @@ PickExecutive::Status PickExecutive::verdict(const ros::Time& after, const std::
     }
     ros::WallDuration(kPoll).sleep();
   }
-  const HoldVerdict v = judgeHold(ev, hold_);
-  ROS_INFO("pick_executive: verdict %s: %s", when.c_str(), v.reason.c_str());
+  const HoldVerdict v = judgeHold(ev, params);
+  ROS_INFO("pick_executive: verdict %s: %s%s", when.c_str(), v.reason.c_str(),
+           v.held && !params.require_pads && ev.pads_known && !(ev.left_pad && ev.right_pad)
+               ? " (a pad no longer touches: held off the pads)"
+               : "");
   if (!v.held) return {PickupResult::DROPPED_AFTER_LIFT, when + ": " + v.reason};
   return {};
 }
@@ -963,8 +968,7 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
     if (!r.ok()) return r;
 
     startPhase(Phase::kMoveToNewPregrasp);
-    r = moveReached(toMsg(backOff(fromMsg(chosen.pose.pose), backoff_), chosen.pose.header.frame_id), true,
-                    "move to the new pregrasp");
+    r = moveToNewPregrasp(toMsg(backOff(fromMsg(chosen.pose.pose), backoff_), chosen.pose.header.frame_id));
     endPhase(result);
     if (!r.ok()) return r;
 
@@ -1079,7 +1083,11 @@ PickExecutive::Status PickExecutive::dropIntoBin() {
   s = carry(toMsg(over, last_pose_.header.frame_id), transfer_speed_, "over the bin");
   if (!s.ok()) return s;
   // An object that slipped out on the way fell somewhere else (often back on the table): not a drop into the bin.
-  s = verdict(ros::Time::now(), "over the bin");
+  // Here, in the air with the squeeze on, only the lifted object can keep the fingers apart, so the gap alone
+  // decides; the pads were checked after the lift. Measured on the paper clutter scenes (2026-12-18): 3 of the 6
+  // "drops" were objects still between the fingers (gaps 3.9-6.0 cm) that had slid off one pad's cells onto its tip
+  // or side, and then fell into the bin when the failed pickup opened the hand there.
+  s = verdict(ros::Time::now(), "over the bin", false);
   if (!s.ok()) return s;
   Eigen::Isometry3d low = over;
   low.translation().z() = std::min(over.translation().z(), bin_position_.z() - tip_offset.z());
@@ -1111,10 +1119,12 @@ PickExecutive::Status PickExecutive::approachPregrasp(const geometry_msgs::PoseS
     return moveReached(target, true, what);
   };
   // 1. Straight up to carry height where the hand is (after a grasp, a drop or a failure it may be among objects).
+  // Force-limited, not guarded: after a miss the open hand may still touch the object or its neighbour (measured: the
+  // tea box's soup can stopped a guarded rise at once), and rising from a touch is what a retreat does.
   if (!last_pose_.header.frame_id.empty() && last_pose_.pose.position.z < carry_height_ - 1e-3) {
     geometry_msgs::PoseStamped up = last_pose_;
     up.pose.position.z = carry_height_;
-    Status s = guarded(up, "move up to carry height");
+    Status s = moveReached(up, false, "move up to carry height");
     if (!s.ok()) return s;
   }
   // 2. Over the entry point at carry height, turning to the pregrasp's orientation up there; 3. down to it. The entry
@@ -1126,6 +1136,27 @@ PickExecutive::Status PickExecutive::approachPregrasp(const geometry_msgs::PoseS
   Status s = guarded(toMsg(above, pregrasp.header.frame_id), "move over the pregrasp's entry point");
   if (!s.ok() || above.translation().z() - entry.translation().z() < 1e-3) return s;
   return guarded(toMsg(entry, pregrasp.header.frame_id), "move down to the pregrasp's entry point");
+}
+
+PickExecutive::Status PickExecutive::moveToNewPregrasp(const geometry_msgs::PoseStamped& pregrasp) {
+  const geometry_msgs::PoseStamped from = last_pose_;
+  reactive_tactile::MoveGripperResult m;
+  Status s = move(pregrasp, true, "move to the new pregrasp", &m);
+  if (!s.ok() || m.outcome == reactive_tactile::MoveGripperResult::REACHED) return s;
+  const Status straight = {PickupResult::MOTION_BLOCKED,
+                           "move to the new pregrasp: " + moveOutcomeName(m.outcome) + ": " + m.message};
+  // Measured on the tea box behind a soup can (side pregrasp): the search turns the hand past the can to the box's
+  // side, and the straight way there meets the can. The way back is the way the hand came, so it is free; from there
+  // the hand goes up and comes down to the new pregrasp from its own entry point, over whatever stood between. The
+  // way back starts at the contact, so it is not guarded (a guarded move would stop at once), only force-limited.
+  if (!detour_blocked_ || m.outcome != reactive_tactile::MoveGripperResult::CONTACT || from.header.frame_id.empty())
+    return straight;
+  ROS_WARN("pick_executive: %s; going back and around", straight.message.c_str());
+  s = moveReached(from, false, "back from the blocked way to the new pregrasp");
+  if (s.ok()) s = approachPregrasp(pregrasp);
+  if (s.ok()) s = moveReached(pregrasp, true, "move to the new pregrasp around");
+  if (!s.ok()) s.message += " (after: " + straight.message + ")";
+  return s;
 }
 
 void PickExecutive::executeClear(const ClearTableGoalConstPtr& goal) {

@@ -77,9 +77,14 @@ class PickExecutive {
   Status dropIntoBin();
   /// After a failed pickup: opens the hand and rises straight up to carry height (out of the clutter).
   Status retreat();
-  /// The way to @p pregrasp (guarded moves): up to carry height, over its entry point (the pregrasp backed off by
-  /// ~approach_backoff along its Gx), down to it. The caller then moves in to the pregrasp.
+  /// The way to @p pregrasp: up to carry height (force-limited: the hand may start touching something), over its
+  /// entry point (the pregrasp backed off by ~approach_backoff along its Gx) and down to it (guarded). The caller then
+  /// moves in to the pregrasp.
   Status approachPregrasp(const geometry_msgs::PoseStamped& pregrasp);
+  /// The move from the pregrasp to a global search's new pregrasp: straight (the paper's), and when that stops on a
+  /// contact (an object between the two; we have no motion planner), back to where it started and around, the way
+  /// every pregrasp is reached (approachPregrasp), if ~detour_blocked.
+  Status moveToNewPregrasp(const geometry_msgs::PoseStamped& pregrasp);
   /// The pregrasp a goal names (TOP, SIDE, GIVEN), or INVALID_GOAL.
   Status pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp);
   /// AUTO: the head cloud's tabletop clusters (nearest the workspace centre first) minus the given-up ones.
@@ -142,8 +147,9 @@ class PickExecutive {
                 grasp_adjust::GraspCandidate* best);
   Status graspReactive(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
   Status graspPlain(const grasp_adjust::GraspCandidate& grasp, geometry_msgs::PoseStamped* hand);
-  /// Is the object still held (gap and pads from samples after @p after)? DROPPED_AFTER_LIFT naming @p when if not.
-  Status verdict(const ros::Time& after, const std::string& when);
+  /// Is the object still held (gap and, with @p pads and ~require_pads, both pads, from samples after @p after)?
+  /// DROPPED_AFTER_LIFT naming @p when if not.
+  Status verdict(const ros::Time& after, const std::string& when, bool pads = true);
   /// Move without stopping on light contacts (force limit ~carry_force), at @p speed.
   Status carry(const geometry_msgs::PoseStamped& target, double speed, const std::string& what);
 
@@ -209,8 +215,9 @@ class PickExecutive {
   double hold_force_ = 50.0;  ///< N of the squeeze from the grasp to the release (reactive_tactile's firm close effort)
   double loaded_position_tolerance_ = 0.03, loaded_angle_tolerance_ = 0.1;
   int max_consecutive_failures_ = 2, max_attempts_ = 20;
-  int regrasps_ = 1;       ///< new looks and grasps of one pickup after a physical miss (ours; the paper: 0)
-  int local_replans_ = 1;  ///< GLOBAL_SEARCH re-plans on the closer look when LOCAL_SEARCH finds nothing (ours)
+  int regrasps_ = 1;            ///< new looks and grasps of one pickup after a physical miss (ours; the paper: 0)
+  bool detour_blocked_ = true;  ///< moveToNewPregrasp goes around what stopped the straight move (ours)
+  int local_replans_ = 1;       ///< GLOBAL_SEARCH re-plans on the closer look when LOCAL_SEARCH finds nothing (ours)
   std::vector<std::string> finger_joints_;
 
   std::unique_ptr<MoveClient> move_client_;
