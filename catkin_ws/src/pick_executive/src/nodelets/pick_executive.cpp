@@ -925,11 +925,12 @@ PickExecutive::Status PickExecutive::run(const PickupGoal& goal, PickupResult* r
              regrasps_);
     if (regrasp == 0) missed_first = s.message;
     pregrasp = toMsg(backOff(fromMsg(result->chosen_grasp.pose), backoff_), result->chosen_grasp.header.frame_id);
-    Eigen::Isometry3d missed_grasp;
-    if (have_target_ && inFrame(result->chosen_grasp, PickupResult::NO_VIABLE_GRASP, "", &missed_grasp).ok()) {
-      // The miss may have pushed the object out of its region: the head looks again, for the object nearest the
-      // missed grasp's fingertips (the hand's own points are left out of the head cloud).
-      const Status t = targetNear((missed_grasp * Eigen::Vector3d(workspace_.fingertip_offset, 0, 0)).head<2>());
+    if (have_target_) {
+      // The miss may have pushed the object out of its region: the head looks again (the hand's own points are left
+      // out of the head cloud), for the object nearest the middle of the old region. Not the object nearest the
+      // missed grasp: that may be the neighbour the miss was beside (measured: a CI run lifted the soup can in the
+      // aimed side test, and 1 of 30 obstacle trials did); a miss moves the object a few cm, less than that.
+      const Status t = targetNear(target_region_.center().head<2>());
       if (!t.ok())
         return {t.code,
                 t.message + " (before regrasp " + std::to_string(regrasp + 1) + ", after: " + missed_first + ")"};
