@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
@@ -148,23 +149,99 @@ struct FastFrame {
   double uniqueness;
 };
 
-/**
- * The vectorised matcher, NB = range / 16 blocks of 16 disparities in 256-bit registers.
- *
- * Why our own: OpenCV's StereoBM (4.6 in Debian) runs 128-bit SIMD and needs 22 ms per 640 x 480 frame for 96
- * disparities on one core of our machine; this one computes the same costs and applies the same tests in about 75 % of
- * that (17.5 vs 23.7 ms, bench/bench_chain.cpp). Costs are sums of absolute differences of the
- * pre-filtered images over the window, built incrementally: per row, every column's cost for every disparity is
- * updated by the row entering and the row leaving the window; per pixel the window cost is the running sum of
- * `window` column costs. Lanes hold disparities, so all arithmetic is on contiguous 16-bit vectors. The right image
- * is stored with its columns reversed so that R(x - d) for consecutive d is a contiguous, ascending load.
- */
 /// |a - p[0..15]| in 16-bit lanes, p read as 16 unsigned bytes.
 __attribute__((target("avx2"))) inline __m256i absDiff(__m256i a, const uint8_t* p) {
   return _mm256_abs_epi16(
       _mm256_sub_epi16(a, _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)))));
 }
 
+/// The smallest of 16 unsigned 16-bit lanes.
+__attribute__((target("avx2"))) inline int horizontalMin(__m256i v) {
+  const __m128i half = _mm_min_epu16(_mm256_castsi256_si128(v), _mm256_extracti128_si256(v, 1));
+  return _mm_extract_epi16(_mm_minpos_epu16(half), 0);
+}
+
+/// The least of the 16 keys (high << 16 | low) built from the lanes of @p low and @p high.
+__attribute__((target("avx2"))) inline unsigned horizontalMinKey(__m256i low, __m256i high) {
+  __m256i keys = _mm256_min_epu32(_mm256_unpacklo_epi16(low, high), _mm256_unpackhi_epi16(low, high));
+  __m128i k = _mm_min_epu32(_mm256_castsi256_si128(keys), _mm256_extracti128_si256(keys, 1));
+  k = _mm_min_epu32(k, _mm_shuffle_epi32(k, _MM_SHUFFLE(1, 0, 3, 2)));
+  k = _mm_min_epu32(k, _mm_shuffle_epi32(k, _MM_SHUFFLE(2, 3, 0, 1)));
+  return static_cast<unsigned>(_mm_cvtsi128_si32(k));
+}
+
+/// @p costs with the lanes above @p last (lane index, may be negative or beyond 15) set to 0xFFFF: never the best,
+/// never ambiguous. Lanes are disparities whose right window would leave the image.
+__attribute__((target("avx2"))) inline __m256i excludeBeyond(__m256i costs, int last) {
+  const __m256i lane = _mm256_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  return _mm256_or_si256(costs, _mm256_cmpgt_epi16(lane, _mm256_set1_epi16(static_cast<short>(std::min(last, 16)))));
+}
+
+/// Read at kNeighbourCentre - best + i, lane i is 0xFFFF exactly where |i - best| <= 1: the best disparity and its
+/// neighbours, which the uniqueness test leaves out.
+constexpr int kNeighbourCentre = kMaxFastRange;
+const std::array<unsigned short, 2 * kMaxFastRange + 16> kNeighbourMask = [] {
+  std::array<unsigned short, 2 * kMaxFastRange + 16> m{};
+  for (int i = kNeighbourCentre - 1; i <= kNeighbourCentre + 1; ++i) m[i] = 0xFFFF;
+  return m;
+}();
+
+/// Per-pixel decision flags of pass 2.
+constexpr int32_t kValid = 1;  ///< the pixel gets a disparity
+constexpr int32_t kFit = 2;    ///< both neighbours of the best are candidates: sub-pixel fit
+
+/// Eight 32-bit lanes from @p a.
+__attribute__((target("avx2"))) inline __m256i load8(const int32_t* a) {
+  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(a));
+}
+
+/**
+ * Pass 3: the row's disparities from its decisions, 8 pixels at a time. The same arithmetic as subpixel() in float
+ * lanes (IEEE division and truncation are the same in a vector), so the values are bit for bit those of the
+ * reference. Pixels without kValid keep what @p out holds.
+ */
+__attribute__((target("avx2"))) void subpixelRow(const int32_t* disp, const int32_t* prev, const int32_t* next,
+                                                 const int32_t* lowest, const int32_t* flags, int begin, int end,
+                                                 short* out) {
+  int x = begin;
+  const __m256i zero = _mm256_setzero_si256();
+  for (; x + 8 <= end; x += 8) {
+    const __m256i p = load8(prev + x), n = load8(next + x), b = load8(lowest + x), d = load8(disp + x),
+                  fl = load8(flags + x);
+    const __m256i den = _mm256_add_epi32(_mm256_sub_epi32(_mm256_add_epi32(p, n), _mm256_slli_epi32(b, 1)),
+                                         _mm256_abs_epi32(_mm256_sub_epi32(p, n)));
+    const __m256 quotient =
+        _mm256_div_ps(_mm256_cvtepi32_ps(_mm256_slli_epi32(_mm256_sub_epi32(p, n), 8)), _mm256_cvtepi32_ps(den));
+    // den == 0: offset 0 (the quotient there is not a number and is discarded).
+    const __m256i offset = _mm256_andnot_si256(_mm256_cmpeq_epi32(den, zero), _mm256_cvttps_epi32(quotient));
+    const __m256i fitted = _mm256_srai_epi32(
+        _mm256_add_epi32(_mm256_add_epi32(_mm256_slli_epi32(d, 8), offset), _mm256_set1_epi32(15)), 4);
+    const __m256i fit = _mm256_cmpeq_epi32(_mm256_and_si256(fl, _mm256_set1_epi32(kFit)), _mm256_set1_epi32(kFit));
+    const __m256i value = _mm256_blendv_epi8(_mm256_slli_epi32(d, 4), fitted, fit);
+    const __m256i valid =
+        _mm256_cmpeq_epi32(_mm256_and_si256(fl, _mm256_set1_epi32(kValid)), _mm256_set1_epi32(kValid));
+    const __m128i value16 = _mm_packs_epi32(_mm256_castsi256_si128(value), _mm256_extracti128_si256(value, 1));
+    const __m128i valid16 = _mm_packs_epi32(_mm256_castsi256_si128(valid), _mm256_extracti128_si256(valid, 1));
+    __m128i* o = reinterpret_cast<__m128i*>(out + x);
+    _mm_storeu_si128(o, _mm_blendv_epi8(_mm_loadu_si128(o), value16, valid16));
+  }
+  for (; x < end; ++x) {
+    if (!(flags[x] & kValid)) continue;
+    out[x] = (flags[x] & kFit) ? subpixel(disp[x], prev[x], lowest[x], next[x]) : static_cast<short>(disp[x] * 16);
+  }
+}
+
+/**
+ * The vectorised matcher, NB = range / 16 blocks of 16 disparities in 256-bit registers.
+ *
+ * Why our own: OpenCV's StereoBM (4.6 in Debian) runs 128-bit SIMD and needs 22 ms per 640 x 480 frame for 96
+ * disparities on one core of our machine; this one computes the same costs and applies the same tests in half of
+ * that (8.8-9.5 vs 18.2 ms, bench/bench_chain.cpp, 2026-12-18). Costs are sums of absolute differences of the
+ * pre-filtered images over the window, built incrementally: per row, every column's cost for every disparity is
+ * updated by the row entering and the row leaving the window; per pixel the window cost is the running sum of
+ * `window` column costs. Lanes hold disparities, so all arithmetic is on contiguous 16-bit vectors. The right image
+ * is stored with its columns reversed so that R(x - d) for consecutive d is a contiguous, ascending load.
+ */
 template <int NB>
 __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
   constexpr int D = NB * 16;
@@ -175,8 +252,9 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
   const __m256i lane = _mm256_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const int uniqueness = uniquenessFactor(f.uniqueness);
   unsigned short* row = f.window_costs;  // W x D: one row of window costs
-  std::vector<unsigned short> excluded(D);
-  unsigned short* excluded_costs = excluded.data();
+  const bool check_uniqueness = f.uniqueness > 0;
+  // One row's decisions, for the passes after the first.
+  std::vector<int32_t> disp(W), prev(W), next(W), lowest_cost(W), flags(W);
 
   auto rowL = [&](int y) { return f.left_filtered->ptr<uint8_t>(y); };
   auto rowR = [&](int y) { return f.right_reversed->ptr<uint8_t>(y); };
@@ -213,35 +291,38 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
 
     for (int x = 0; x < W; ++x) {
       unsigned short* c = cc + static_cast<size_t>(x) * D;
+      __m256i column[NB];  // this column's costs, kept in registers for the window sum
       if (update) {
         const __m256i lin = _mm256_set1_epi16(l_in[x]), lout = _mm256_set1_epi16(l_out[x]);
         const int j = W - 1 - x + md;
         for (int b = 0; b < NB; ++b) {
           __m256i* cp = reinterpret_cast<__m256i*>(c + b * 16);
-          const __m256i v = _mm256_sub_epi16(_mm256_add_epi16(_mm256_loadu_si256(cp), absDiff(lin, r_in + j + b * 16)),
-                                             absDiff(lout, r_out + j + b * 16));
-          _mm256_storeu_si256(cp, v);
+          column[b] = _mm256_sub_epi16(_mm256_add_epi16(_mm256_loadu_si256(cp), absDiff(lin, r_in + j + b * 16)),
+                                       absDiff(lout, r_out + j + b * 16));
+          _mm256_storeu_si256(cp, column[b]);
         }
+      } else {
+        for (int b = 0; b < NB; ++b) column[b] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c + b * 16));
       }
       // Running window sum over columns x - w + 1 .. x (16-bit wrap-around is exact: the final sums fit).
       if (x >= w) {
         const unsigned short* c_old = cc + static_cast<size_t>(x - w) * D;
         for (int b = 0; b < NB; ++b)
-          sum[b] = _mm256_sub_epi16(
-              _mm256_add_epi16(sum[b], _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c + b * 16))),
-              _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c_old + b * 16)));
+          sum[b] = _mm256_sub_epi16(_mm256_add_epi16(sum[b], column[b]),
+                                    _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c_old + b * 16)));
       } else {
-        for (int b = 0; b < NB; ++b)
-          sum[b] = _mm256_add_epi16(sum[b], _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c + b * 16)));
+        for (int b = 0; b < NB; ++b) sum[b] = _mm256_add_epi16(sum[b], column[b]);
       }
-      // Pass 1 only stores each pixel's window costs; pass 2 decides the pixels. Split, the decisions of
-      // consecutive pixels are independent and overlap in the CPU (one pass interleaved, their long dependency
-      // chains did not).
+      // Pass 1 only stores each pixel's window costs; the passes below decide the pixels.
       if (x >= w - 1)
         for (int b = 0; b < NB; ++b)
           _mm256_storeu_si256(reinterpret_cast<__m256i*>(row + static_cast<size_t>(x - h) * D + b * 16), sum[b]);
     }
+    // Pass 2: each pixel's lowest cost and best disparity. Pass 3: the uniqueness test and the neighbours' costs.
+    // Pass 4 (subpixelRow): the sub-pixel fits, 8 at a time. Split, each pass's per-pixel dependency chain is short
+    // enough for the CPU to overlap several pixels (one pass doing all three took 30 % longer).
     for (int xo = h; xo < W - h; ++xo) {
+      flags[xo] = 0;
       // Disparities whose right window leaves the image are not candidates: k <= kmax.
       const int kmax = std::min(D - 1, xo - h - md);
       if (kmax < 0) continue;
@@ -250,57 +331,56 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
 
       const unsigned short* costs = row + static_cast<size_t>(xo) * D;
       __m256i cost[NB];
-      for (int b = 0; b < NB; ++b) sum[b] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(costs + b * 16));
       __m256i lowest = _mm256_set1_epi16(-1);
-      if (kmax < D - 1) {  // near the left border only
-        for (int b = 0; b < NB; ++b) {
-          const __m256i excluded = _mm256_cmpgt_epi16(lane, _mm256_set1_epi16(static_cast<short>(kmax - 16 * b)));
-          cost[b] = _mm256_or_si256(sum[b], excluded);  // -> 0xFFFF, never the best, never ambiguous
-          lowest = _mm256_min_epu16(lowest, cost[b]);
-        }
-      } else {
-        for (int b = 0; b < NB; ++b) {
-          cost[b] = sum[b];
-          lowest = _mm256_min_epu16(lowest, cost[b]);
-        }
-      }
-      const __m128i half = _mm_min_epu16(_mm256_castsi256_si128(lowest), _mm256_extracti128_si256(lowest, 1));
-      const int min_cost = _mm_extract_epi16(_mm_minpos_epu16(half), 0);
-      const __m256i min_v = _mm256_set1_epi16(static_cast<short>(min_cost));
-      // The first block holding the minimum, then its first lane: the smallest such disparity. Branch-free, since
-      // where the best lies is unpredictable from pixel to pixel.
-      unsigned masks[NB];
-      unsigned blocks = 0;
+      for (int b = 0; b < NB; ++b) cost[b] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(costs + b * 16));
+      if (kmax < D - 1)  // near the left border only
+        for (int b = 0; b < NB; ++b) cost[b] = excludeBeyond(cost[b], kmax - 16 * b);
+      for (int b = 0; b < NB; ++b) lowest = _mm256_min_epu16(lowest, cost[b]);
+      // The smallest disparity holding the minimum, with no scan: per lane the first block holding that lane's
+      // minimum (other lanes' indices masked to 0xFFFF), then the least (cost, index) pair over the 16 lanes as one
+      // 32-bit key. All in vectors: where the best lies is unpredictable from pixel to pixel, and a movemask-and-scan
+      // version made this the longest dependency chain of the matcher.
+      const __m256i ones = _mm256_set1_epi16(-1);
+      __m256i first = ones;
       for (int b = 0; b < NB; ++b) {
-        masks[b] = static_cast<unsigned>(_mm256_movemask_epi8(_mm256_cmpeq_epi16(cost[b], min_v)));
-        blocks |= static_cast<unsigned>(masks[b] != 0) << b;
+        const __m256i index = _mm256_add_epi16(lane, _mm256_set1_epi16(static_cast<short>(16 * b)));
+        first = _mm256_min_epu16(first,
+                                 _mm256_or_si256(index, _mm256_xor_si256(_mm256_cmpeq_epi16(cost[b], lowest), ones)));
       }
-      const int best_block = __builtin_ctz(blocks);
-      const int best = best_block * 16 + __builtin_ctz(masks[best_block]) / 2;
+      const unsigned key = horizontalMinKey(first, lowest);
+      const int min_cost = static_cast<int>(key >> 16);
+      const int best = static_cast<int>(key & 0xFFFF);
+      disp[xo] = best;
+      lowest_cost[xo] = min_cost;
       // At a range cut short by the image border the true match may lie beyond it.
-      bool valid = !(kmax < D - 1 && best == kmax);
-      if (kmax < D - 1)  // the neighbours' costs below are read from memory: make them the excluded ones too
-        for (int b = 0; b < NB; ++b) _mm256_storeu_si256(reinterpret_cast<__m256i*>(excluded_costs + b * 16), cost[b]);
-      if (kmax < D - 1) costs = excluded_costs;
-      if (f.uniqueness > 0) {
-        // Ambiguous if any cost other than the best and its two neighbours is at or below the threshold: count the
-        // lanes at or below it (one vector op per block) and compare with the count among those three.
-        const int thr = std::min(uniquenessThreshold(min_cost, uniqueness), 0xFFFE);
-        const __m256i thr_v = _mm256_set1_epi16(static_cast<short>(thr));
-        __m256i count = _mm256_setzero_si256();
-        for (int b = 0; b < NB; ++b)
-          count = _mm256_sub_epi16(count, _mm256_cmpeq_epi16(_mm256_min_epu16(cost[b], thr_v), cost[b]));
-        const __m256i pairs = _mm256_madd_epi16(count, _mm256_set1_epi16(1));
-        const __m128i quads = _mm_add_epi32(_mm256_castsi256_si128(pairs), _mm256_extracti128_si256(pairs, 1));
-        const __m128i duos = _mm_add_epi32(quads, _mm_unpackhi_epi64(quads, quads));
-        const int at_or_below = _mm_cvtsi128_si32(_mm_add_epi32(duos, _mm_shuffle_epi32(duos, 1)));
-        const int near = 1 + (best > 0 && costs[best - 1] <= thr) + (best < D - 1 && costs[best + 1] <= thr);
-        valid &= at_or_below <= near;
-      }
-      const short value = best > 0 && best < kmax ? subpixel(md + best, costs[best - 1], min_cost, costs[best + 1])
-                                                  : static_cast<short>((md + best) * 16);
-      out[xo] = valid ? value : out[xo];
+      flags[xo] = (kmax < D - 1 && best == kmax ? 0 : kValid) | (best > 0 && best < kmax ? kFit : 0);
     }
+    for (int xo = h; xo < W - h; ++xo) {
+      if (!(flags[xo] & kValid)) continue;
+      const unsigned short* costs = row + static_cast<size_t>(xo) * D;
+      const int best = disp[xo];
+      if (check_uniqueness) {
+        // Ambiguous if the lowest cost other than the best and its two neighbours is at or below the threshold:
+        // those three lanes are masked to 0xFFFF by a window read from a table at the best's offset.
+        const int kmax = std::min(D - 1, xo - h - md);
+        const int thr = std::min(uniquenessThreshold(lowest_cost[xo], uniqueness), 0xFFFE);
+        const unsigned short* window = kNeighbourMask.data() + kNeighbourCentre - best;
+        __m256i cost[NB];
+        for (int b = 0; b < NB; ++b)
+          cost[b] = _mm256_or_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(costs + b * 16)),
+                                    _mm256_loadu_si256(reinterpret_cast<const __m256i*>(window + 16 * b)));
+        if (kmax < D - 1)
+          for (int b = 0; b < NB; ++b) cost[b] = excludeBeyond(cost[b], kmax - 16 * b);
+        __m256i others = _mm256_set1_epi16(-1);
+        for (int b = 0; b < NB; ++b) others = _mm256_min_epu16(others, cost[b]);
+        if (horizontalMin(others) <= thr) flags[xo] = 0;
+      }
+      // Neighbours inside the row (read also where the fit is not made: the values are then unused).
+      prev[xo] = costs[std::max(best - 1, 0)];
+      next[xo] = costs[std::min(best + 1, D - 1)];
+      disp[xo] = md + best;
+    }
+    subpixelRow(disp.data(), prev.data(), next.data(), lowest_cost.data(), flags.data(), h, W - h, out);
   }
 }
 

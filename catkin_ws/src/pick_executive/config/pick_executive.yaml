@@ -62,6 +62,10 @@ bin_position: [0.6, -0.65, 0.63] # where the held object (the point between the 
                                  # above its rim, so a side grasp's palm stays over the rim and a top-grasped object
                                  # hangs into the bin; the way down ends where the bin's floor or its pile stops it.
                                  # (released 25 cm above the rim, 0-5 objects a run ended beside the bin)
+bin_spread: 0.09                 # m: successive releases cycle over a 3 x 3 grid this far apart, centred on
+                                 # bin_position, corners first (ours). Released over one point, upright objects landed
+                                 # standing on each other and the tower's top left the bin (paper clutter side_03: 4 of
+                                 # 6 runs). 0.09 keeps a 16 cm object's drop inside the 36 cm bin
 transfer_speed: 0.1              # m/s of the carrying moves (unguarded)
 carry_force: 60.0                # N, force limit of the carrying moves: a 0.37 kg can swinging in the hand pulls it
                                  # beyond the grasp's 20 N and the move would end BLOCKED; only a collision stops it

@@ -173,4 +173,11 @@ std::vector<int16_t> baselineOf(const std::vector<std::vector<int16_t>>& samples
   return out;
 }
 
+Eigen::Vector2d binReleasePoint(const Eigen::Vector2d& centre, double spread, int n) {
+  // Corners first: the four points farthest apart, so the first four objects land well clear of each other.
+  static constexpr int kCells[9][2] = {{-1, -1}, {1, 1}, {-1, 1}, {1, -1}, {0, -1}, {0, 1}, {-1, 0}, {1, 0}, {0, 0}};
+  const int* cell = kCells[((n % 9) + 9) % 9];
+  return centre + spread * Eigen::Vector2d(cell[0], cell[1]);
+}
+
 }  // namespace pick_executive

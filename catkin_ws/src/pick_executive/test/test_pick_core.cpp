@@ -151,6 +151,22 @@ TEST(Verdict, NeedsAnOpeningAndBothPads) {
   EXPECT_TRUE(judgeHold(e, p).held);
 }
 
+TEST(Bin, ReleasePointsCoverTheGridBeforeRepeating) {
+  const Eigen::Vector2d centre(0.6, -0.65);
+  std::vector<Eigen::Vector2d> seen;
+  for (int n = 0; n < 9; ++n) {
+    const Eigen::Vector2d p = binReleasePoint(centre, 0.09, n);
+    EXPECT_LE((p - centre).cwiseAbs().maxCoeff(), 0.09 + 1e-12) << "release " << n;
+    for (const Eigen::Vector2d& q : seen) EXPECT_GT((p - q).norm(), 0.089) << "release " << n << " repeats a point";
+    seen.push_back(p);
+  }
+  // The first two are opposite corners; the ninth is the centre; the tenth starts again.
+  EXPECT_NEAR((seen[0] - seen[1]).norm(), 2 * 0.09 * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR((seen[8] - centre).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((binReleasePoint(centre, 0.09, 9) - seen[0]).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((binReleasePoint(centre, 0.0, 4) - centre).norm(), 0.0, 1e-12);  // spread 0: always the centre
+}
+
 TEST(Phases, NamesMatchTheAction) {
   EXPECT_STREQ(phaseName(Phase::kMoveToPregrasp), "MOVE_TO_PREGRASP");
   EXPECT_STREQ(phaseName(Phase::kMoveToNewPregrasp), "MOVE_TO_NEW_PREGRASP");

@@ -165,6 +165,7 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
       cloud = stamped();
     }
   }
+  job.have_cloud = ros::WallTime::now();
   Eigen::Isometry3d pose_in;
   const std::string pose_problem = poseFromMsg(pose_msg.pose, pose_in);
   if (!pose_problem.empty()) return fail(AdjustGraspResult::INVALID_POSE, "intended pose: " + pose_problem);
@@ -219,6 +220,7 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
                 std::string("cannot transform to working frame '") + working_frame_ + "': " + e.what());
   }
 
+  job.have_tf = ros::WallTime::now();
   // One buffer per thread (goals and score_grasp run on their own): clouds of one size reuse its memory.
   thread_local pcl::PointCloud<pcl::PointXYZ> sensor_cloud;
   xyzFromMsg(*cloud, &sensor_cloud);
@@ -242,6 +244,7 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
                 "cloud has no finite points (" + std::to_string(sensor_cloud.size()) + " points, all NaN or empty)");
   }
 
+  job.converted = ros::WallTime::now();
   // The cloud cropped to what a search from a frame can reach, and a search there: once, or twice when re-centred.
   const auto crop = [&](const PoseFrame& f) {
     return prepareCloud(sensor_cloud, world_from_sensor.cast<float>(), prepare_params, has_table, table_height,
@@ -359,6 +362,15 @@ void AdjustGraspServer::execute(const AdjustGraspGoalConstPtr& goal) {
   result.poses_evaluated = static_cast<uint32_t>(job.outcome.evaluations);
   result.search_time = (ros::WallTime::now() - start).toSec();
   result.prepare_time = job.prepared.isZero() ? 0.0 : (job.prepared - start).toSec();
+  if (!job.prepared.isZero()) {
+    // Where a goal's preparation time goes: the frame-to-grasp latency is mostly this (pick_executive's log line).
+    const auto ms = [](const ros::WallTime& a, const ros::WallTime& b) { return (b - a).toSec() * 1e3; };
+    ROS_INFO(
+        "grasp_adjust: goal prepared in %.1f ms: %.1f for the cloud, %.1f tf, %.1f conversion, %.1f crop and "
+        "normals",
+        ms(start, job.prepared), ms(start, job.have_cloud), ms(job.have_cloud, job.have_tf),
+        ms(job.have_tf, job.converted), ms(job.converted, job.prepared));
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     last_search_time_ = result.search_time;

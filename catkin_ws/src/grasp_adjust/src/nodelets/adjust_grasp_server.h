@@ -44,6 +44,9 @@ class AdjustGraspServer {
     SearchOutcome outcome;
     std::unique_ptr<GraspEvaluator> evaluator;
     ros::WallTime prepared;  ///< when the first crop was ready (zero if the goal failed before)
+    /// When the cloud was in hand, its transforms found, and its points converted (zero if the goal failed before):
+    /// the parts of the preparation time, logged per goal.
+    ros::WallTime have_cloud, have_tf, converted;
   };
 
   void cloudCallback(const sensor_msgs::PointCloud2ConstPtr& cloud);

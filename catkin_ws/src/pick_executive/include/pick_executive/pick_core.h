@@ -124,4 +124,9 @@ HoldVerdict judgeHold(const HoldEvidence& evidence, const HoldParams& params);
 /// margin). Samples of another length than the first are skipped; empty if there is none.
 std::vector<int16_t> baselineOf(const std::vector<std::vector<int16_t>>& samples);
 
+/// Where the @p n-th object (from 0) released into a bin centred at @p centre goes: the points of a 3 x 3 grid
+/// @p spread apart, corners first, then the edges' middles, then the centre, again and again. Released over one
+/// point, upright objects land standing on each other (pick_executive README, clear_table).
+Eigen::Vector2d binReleasePoint(const Eigen::Vector2d& centre, double spread, int n);
+
 }  // namespace pick_executive

@@ -98,6 +98,11 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     bin_position_ = Eigen::Vector3d(bin[0], bin[1], bin[2]);
   else
     ROS_ERROR("pick_executive: ~bin_position needs 3 finite values [x, y, z]; keeping the default");
+  pnh_.param("bin_spread", bin_spread_, bin_spread_);
+  if (!(bin_spread_ >= 0 && bin_spread_ <= 0.5)) {
+    ROS_ERROR("pick_executive: ~bin_spread must be within 0..0.5 m; using 0.09");
+    bin_spread_ = 0.09;
+  }
   pnh_.param("carry_height", carry_height_, carry_height_);
   pnh_.param("approach_backoff", approach_backoff_, approach_backoff_);
   pnh_.param("carry_force", carry_force_, carry_force_);
@@ -1079,8 +1084,12 @@ PickExecutive::Status PickExecutive::dropIntoBin() {
   up.translation().z() = std::max(hand.translation().z(), carry_height_);
   Status s = carry(toMsg(up, last_pose_.header.frame_id), transfer_speed_, "up to carry height");
   if (!s.ok()) return s;
+  // Released over a new point of a 3 x 3 grid each time. Measured on paper clutter side_03 (2026-12-18): upright
+  // objects released low over one point land standing and the next lands on top; in 4 of 6 runs the tower rose above
+  // the rim and its top object stayed there or rolled off onto the floor (0 of 5 runs with the grid).
+  const Eigen::Vector2d release = binReleasePoint(bin_position_.head<2>(), bin_spread_, bin_drops_);
   Eigen::Isometry3d over = up;
-  over.translation().head<2>() = bin_position_.head<2>() - tip_offset.head<2>();
+  over.translation().head<2>() = release - tip_offset.head<2>();
   s = carry(toMsg(over, last_pose_.header.frame_id), transfer_speed_, "over the bin");
   if (!s.ok()) return s;
   // An object that slipped out on the way fell somewhere else (often back on the table): not a drop into the bin.
@@ -1102,6 +1111,7 @@ PickExecutive::Status PickExecutive::dropIntoBin() {
   reactive_tactile::GripperCommandResult g;
   s = commandGripper(max_gap_, max_contact_force_, &g);
   if (!s.ok()) return s;
+  ++bin_drops_;
   return carry(toMsg(over, last_pose_.header.frame_id), transfer_speed_, "up from the bin");
 }
 

@@ -210,6 +210,8 @@ class PickExecutive {
   int pad_margin_ = 225, baseline_samples_ = 10;
   // clear_table (config/pick_executive.yaml).
   Eigen::Vector3d bin_position_{0.6, -0.65, 0.8};
+  double bin_spread_ = 0.09;  ///< m between the release points of a 3 x 3 grid centred on bin_position_ (ours)
+  int bin_drops_ = 0;         ///< objects released into the bin since start: the next release point
   double carry_height_ = 1.25, transfer_speed_ = 0.1, clear_lift_ = 0.1, approach_backoff_ = 0.2;
   double carry_force_ = 60.0;
   double hold_force_ = 50.0;  ///< N of the squeeze from the grasp to the release (reactive_tactile's firm close effort)
