@@ -186,7 +186,7 @@ const std::array<unsigned short, 2 * kMaxFastRange + 16> kNeighbourMask = [] {
   return m;
 }();
 
-/// Per-pixel decision flags of pass 2.
+/// Per-pixel decision flags: set by the best-disparity pass, kValid cleared by the uniqueness pass.
 constexpr int32_t kValid = 1;  ///< the pixel gets a disparity
 constexpr int32_t kFit = 2;    ///< both neighbours of the best are candidates: sub-pixel fit
 
@@ -196,8 +196,8 @@ __attribute__((target("avx2"))) inline __m256i load8(const int32_t* a) {
 }
 
 /**
- * Pass 3: the row's disparities from its decisions, 8 pixels at a time. The same arithmetic as subpixel() in float
- * lanes (IEEE division and truncation are the same in a vector), so the values are bit for bit those of the
+ * The last pass over a row: its disparities from the decisions, 8 pixels at a time. The same arithmetic as subpixel()
+ * in float lanes (IEEE division and truncation are the same in a vector), so the values are bit for bit those of the
  * reference. Pixels without kValid keep what @p out holds.
  */
 __attribute__((target("avx2"))) void subpixelRow(const int32_t* disp, const int32_t* prev, const int32_t* next,
@@ -320,7 +320,7 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
     }
     // Pass 2: each pixel's lowest cost and best disparity. Pass 3: the uniqueness test and the neighbours' costs.
     // Pass 4 (subpixelRow): the sub-pixel fits, 8 at a time. Split, each pass's per-pixel dependency chain is short
-    // enough for the CPU to overlap several pixels (one pass doing all three took 30 % longer).
+    // enough for the CPU to overlap several pixels (passes 2 and 3 merged again took about 4 % longer).
     for (int xo = h; xo < W - h; ++xo) {
       flags[xo] = 0;
       // Disparities whose right window leaves the image are not candidates: k <= kmax.
