@@ -37,7 +37,8 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${BULLE
 
 # ROS-free core.
 add_library(pr2_sim_bullet_core src/camera_model.cpp src/scene.cpp src/scene_generator.cpp src/world.cpp
-  src/hand.cpp src/urdf_loader.cpp src/pressure_model.cpp src/renderer.cpp src/stereo_rig.cpp src/mesh_loader.cpp)
+  src/hand.cpp src/urdf_loader.cpp src/pressure_model.cpp src/renderer.cpp src/bilinear_remap.cpp src/stereo_rig.cpp
+  src/mesh_loader.cpp)
 # HACD (Bullet extras): convex decomposition of mesh objects.
 find_library(HACD_LIBRARY HACD REQUIRED)
 target_link_libraries(pr2_sim_bullet_core ${HACD_LIBRARY} ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} ${OpenCV_LIBRARIES} ${OSMESA_LIBRARY}

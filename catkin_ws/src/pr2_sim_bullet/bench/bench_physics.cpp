@@ -1,6 +1,7 @@
 // Speed of the simulator on one core: physics without rendering (target: real-time factor >= 10 for a 20-object
 // scene) and stereo pair rendering (target: >= 60 pairs per second for the same scene). Prints the figures and the
 // resident memory.
+#include "pr2_sim_bullet/bilinear_remap.h"
 #include "pr2_sim_bullet/renderer.h"
 #include "pr2_sim_bullet/scene_generator.h"
 #include "pr2_sim_bullet/stereo_rig.h"
@@ -9,6 +10,7 @@
 
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cstdlib>
 #include <fstream>
@@ -98,11 +100,35 @@ BENCHMARK(BM_StereoPairRender)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+/// The distortion applied to each rendered colour image (the WGE100's RGBA canvas to its 640 x 480 RGB image). Arg 0:
+/// cv::remap (its fixed-point maps, prepared once as the renderer did) and cv::cvtColor to drop the alpha; 1: our
+/// BilinearRemap.
+void BM_ColourRemap(benchmark::State& state) {
+  const CanvasMaps maps = canvasMaps(CameraModel::wge100Gripper(), RenderParams().canvas_scale);
+  cv::Mat rgba(maps.canvas, CV_8UC4);
+  cv::RNG(3).fill(rgba, cv::RNG::UNIFORM, 0, 256);
+  cv::Mat xy, fraction;
+  cv::convertMaps(maps.map_x, maps.map_y, xy, fraction, CV_16SC2, false);
+  const BilinearRemap remap(maps.map_x, maps.map_y, maps.canvas);
+  for (auto _ : state) {
+    cv::Mat rgb;
+    if (state.range(0) == 0) {
+      cv::Mat remapped;
+      cv::remap(rgba, remapped, xy, fraction, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+      cv::cvtColor(remapped, rgb, cv::COLOR_RGBA2RGB);
+    } else {
+      remap.apply(rgba, rgb);
+    }
+    benchmark::DoNotOptimize(rgb.data);
+  }
+}
+BENCHMARK(BM_ColourRemap)->ArgNames({"ours"})->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // One core: llvmpipe would otherwise rasterise on every core of the machine, OpenCV remap on a thread pool.
-  setenv("LP_NUM_THREADS", "1", 0);
+  setenv("LP_NUM_THREADS", "0", 0);
   cv::setNumThreads(0);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

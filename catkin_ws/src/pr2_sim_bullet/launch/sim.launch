@@ -9,6 +9,7 @@
   <arg name="real_time_factor" default="1.0"/>     <!-- simulated seconds per wall second at most -->
   <arg name="encoding" default="bayer_bggr8"/>     <!-- or mono8 -->
   <arg name="projector_mode" default="2"/>         <!-- 0 off, 1 on, 2 alternate -->
+  <arg name="canvas_scale" default="0.9"/>         <!-- renderer's canvas pixels per image pixel at the centre -->
   <arg name="headless" default="true"/>
   <arg name="home_clearance" default="0.18"
        doc="m, fingertips above the table at the hand's start (the paper's top pregrasp); higher for tall objects"/>
@@ -28,6 +29,7 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="encoding" value="$(arg encoding)"/>
     <param name="projector_mode" value="$(arg projector_mode)"/>
+    <param name="canvas_scale" value="$(arg canvas_scale)"/>
     <param name="home_clearance" value="$(arg home_clearance)"/>
     <param name="friction_anchors" value="$(arg friction_anchors)"/>
   </node>

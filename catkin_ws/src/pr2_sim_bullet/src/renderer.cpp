@@ -1,5 +1,7 @@
 #include "pr2_sim_bullet/renderer.h"
 
+#include "pr2_sim_bullet/bilinear_remap.h"
+
 #include "bullet_util.h"
 
 #define GL_GLEXT_PROTOTYPES
@@ -21,6 +23,8 @@ namespace pr2_sim_bullet {
 
 namespace {
 
+// Everything that is linear over a triangle, or smooth enough to be, is computed per vertex: llvmpipe's cost is per
+// fragment, and each varying the fragment shader reads costs an interpolation there.
 const char* kVertexShader = R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
@@ -29,82 +33,79 @@ uniform mat4 view;
 uniform mat4 projection;
 uniform mat3 normal_matrix;
 uniform vec3 size;
-uniform mat4 projector_view;
-uniform mat4 projector_projection;
-out vec3 world_position;
-out vec3 world_normal;
-out vec3 local_metres;
-out float eye_depth;
-out vec3 projector_eye;
-out vec4 projector_clip;
+uniform vec3 light_direction;
+uniform float ambient;
+uniform float seed;
+uniform mat4 projector_texel_from_world;
+out vec2 surface_uv;
+out float shade;
+out vec3 projector_xyw;
 void main() {
   vec4 w = model * vec4(position, 1.0);
   vec4 e = view * w;
-  world_position = w.xyz;
+  // The surface texture's coordinates: the object's own frame in metres, projected on the plane of the two axes
+  // the face is most nearly parallel to (exact on flat faces; on the curved primitives' facets it changes plane at
+  // 45 degrees), in texture tiles of 192 mm. Offset per object by its seed, and by 8 tiles so that they stay
+  // positive on objects up to 3 m across (the fragment shader truncates them to texels) and small (float precision).
+  vec3 m = position * size;
+  vec3 a = abs(normal);
+  vec2 uv = a.z >= max(a.x, a.y) ? m.xy : (a.x >= a.y ? m.yz : m.xz);
+  surface_uv = uv / 0.192 + fract(seed * vec2(0.371, 0.619)) + 8.0;
+  // Lambert (per vertex: exact on flat faces, Gouraud on the curved primitives' smooth normals).
+  shade = ambient + (1.0 - ambient) * abs(dot(normalize(normal_matrix * normal), light_direction));
 #ifdef PROJECTOR
-  // Linear in the world position, so the rasteriser's perspective-correct interpolation of these is exact: the
-  // fragment shader need not transform every pixel again.
-  vec4 pe = projector_view * w;
-  projector_eye = pe.xyz;
-  projector_clip = projector_projection * pe;
+  // The projector's texel coordinates times w, and w, the depth along its axis: linear in the world position, so
+  // their perspective-correct interpolation is exact.
+  projector_xyw = (projector_texel_from_world * w).xyw;
 #endif
-  world_normal = normal_matrix * normal;
-  local_metres = position * size;
-  eye_depth = -e.z;
   gl_Position = projection * e;
 }
 )";
 
-// Colour: the object's colour times a fixed multi-scale value-noise texture in its own frame (one trilinear lookup
-// of a tiling 3D texture), Lambert lighting, plus (PROJECTOR) the projector's dots where the projector sees the
-// surface. DEPTH_ONLY is the projector's own pass. The variants are separate programs because llvmpipe evaluates
-// both sides of a branch on a uniform. (so stereo finds
-// texture on plain frames), Lambert lighting, plus the projector's dots where the projector sees the surface.
-// Output 1 is the linear depth along the optical axis.
+// Colour: the object's colour times a fixed multi-scale value-noise texture (so stereo finds texture on plain frames;
+// its nearest texel, as it is smooth over four texels or more and a filtered lookup costs llvmpipe far more) times
+// the Lambert shade, plus (PROJECTOR) the projector's dots where the projector sees the surface. DEPTH_ONLY is the
+// projector's own pass (its linear depth, for the line of sight). The variants are separate programs because
+// llvmpipe evaluates both sides of a branch on a uniform. Output 1 is the linear depth along the optical axis.
 const char* kFragmentShader = R"(
-in vec3 world_position;
-in vec3 world_normal;
-in vec3 local_metres;
-in float eye_depth;
-in vec3 projector_eye;
-in vec4 projector_clip;
+in vec2 surface_uv;
+in float shade;
+in vec3 projector_xyw;
 uniform vec3 colour;
 uniform float seed;
-uniform vec3 light_direction;
-uniform float ambient;
-uniform sampler2D projector_depth;
+uniform sampler2D projector_seen;
+uniform ivec2 projector_size;
 uniform sampler2D projector_pattern;
 uniform float projector_brightness;
-uniform sampler3D noise;
+uniform sampler2D noise;
 layout(location = 0) out vec4 frag_colour;
 layout(location = 1) out float frag_depth;
 void main() {
-  frag_depth = eye_depth;
+  // The depth along the optical axis is the clip w of our projections, and gl_FragCoord.w is its inverse: one
+  // varying fewer to interpolate.
+  frag_depth = 1.0 / gl_FragCoord.w;
 #ifdef DEPTH_ONLY
   frag_colour = vec4(0.0);
 #else
-  // The noise texture holds three octaves (3, 12 and 48 mm) over a 192 mm tile; offset per object.
-  float texture_level = 1.0;
-  if (seed > 0.0) texture_level = 0.35 + 0.65 * texture(noise, local_metres / 0.192 + seed * vec3(0.371, 0.619, 0.137)).r;
-  vec3 n = normalize(world_normal);
-  float diffuse = abs(dot(n, normalize(light_direction)));
-  vec3 c = colour * texture_level * (ambient + (1.0 - ambient) * diffuse);
+  // seed 0: a plain surface.
+  float texture_level = seed > 0.0 ? 0.35 + 0.65 * texelFetch(noise, ivec2(surface_uv * 256.0) & 255, 0).r : 1.0;
+  vec3 c = colour * (texture_level * shade);
 #ifdef PROJECTOR
   {
-    float z = -projector_eye.z;
-    vec4 pc = projector_clip;
-    if (z > 0.0 && pc.w > 0.0) {
-      vec2 uv = pc.xy / pc.w * 0.5 + 0.5;
-      if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
-        // The texel a NEAREST lookup would read, fetched directly (llvmpipe's filtered path is far longer).
-        ivec2 size = textureSize(projector_depth, 0);
-        float seen = texelFetch(projector_depth, min(ivec2(uv * vec2(size)), size - 1), 0).r;
-        if (z <= seen + 0.001 + 0.004 * z) {
-          float d = length(projector_eye);
-          c += vec3(texture(projector_pattern, uv).r * projector_brightness * (0.09 / (d * d)) / 255.0);
-        }
-      }
-    }
+    // Depth along the projector's axis, and the texel of the projector's pass this point lies on (read nearest, as
+    // a shadow map must be).
+    float z = projector_xyw.z, inverse_z = 1.0 / z;
+    vec2 texel = projector_xyw.xy * inverse_z;
+    float seen = texelFetch(projector_seen, clamp(ivec2(texel), ivec2(0), projector_size - 1), 0).r;
+    // The dots filtered (read nearest, they move in steps of a texel, 1.3 camera pixels, as the surface moves:
+    // Debian's stereo_image_proc then errs 40 % more). Points off the pattern read its border, which is dark. Lit
+    // when the projector sees this surface (not something in front of it), fading with the square of the distance
+    // (the pattern holds the 1 / (1 + x^2 + y^2) that turns the axial depth into the distance; the brightness the
+    // 0.09 m^2 of its reference distance).
+    float dots = texture(projector_pattern, texel / vec2(projector_size)).r;
+    bool seen_here = z > 0.0 && z <= seen + 0.001 + 0.004 * z;
+    float lit = seen_here ? dots * projector_brightness * (inverse_z * inverse_z) : 0.0;
+    c += vec3(lit);
   }
 #endif
   frag_colour = vec4(clamp(c, 0.0, 1.0), 1.0);
@@ -136,6 +137,7 @@ Eigen::Matrix4f viewOf(const Eigen::Isometry3d& world_from_optical) {
 struct Mesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
   GLsizei count = 0;
+  double extent = 0;  ///< largest distance of a vertex from the origin
 };
 
 /// Unit meshes (extent 1 along each axis, centred): position and normal per vertex.
@@ -284,11 +286,12 @@ Target makeTarget(int width, int height) {
 /// Undistortion of a camera: where each distorted pixel looks on the pinhole canvas.
 struct CameraMaps {
   int canvas_width = 0, canvas_height = 0;
-  double canvas_cx = 0, canvas_cy = 0;
+  double canvas_fx = 0, canvas_fy = 0, canvas_cx = 0, canvas_cy = 0;
   cv::Mat map_x, map_y;
   /// The same maps in OpenCV's fixed-point form (what remap converts float maps to on every call): bilinear, and
   /// rounded to the nearest pixel for nearest-neighbour lookups.
   cv::Mat linear_xy, linear_frac, nearest_xy;
+  BilinearRemap colour_remap;  ///< the colour image's (RGBA canvas to RGB)
   Target target;
   GLuint depth_mask = 0;  ///< framebuffer of a depth buffer: 0 on the canvas pixels the maps never read, else 1
   cv::Mat rgba, depth;    ///< read-back buffers of the canvas, kept between frames
@@ -344,8 +347,17 @@ struct Renderer::Impl {
         idx.push_back(static_cast<GLuint>(idx.size()));
       }
     }
+    Mesh mesh = upload(v, idx);
+    for (const Eigen::Vector3f& q : verts) mesh.extent = std::max(mesh.extent, 1.001 * q.cast<double>().norm());
     // Kept with its owner pointer so the key cannot be reused by another mesh while cached.
-    return triangle_meshes.emplace(p.mesh.get(), std::make_pair(p.mesh, upload(v, idx))).first->second.second;
+    return triangle_meshes.emplace(p.mesh.get(), std::make_pair(p.mesh, mesh)).first->second.second;
+  }
+
+  /// Radius about the part's origin that holds all of it (the unit primitives reach at most 0.503 along an axis:
+  /// the cylinder's prism).
+  double boundingRadius(const VisualPart& p) {
+    if (p.shape != ShapeType::kMesh) return 0.51 * p.size.norm();
+    return meshOf(p).extent * p.size.maxCoeff();
   }
 
   void draw(const std::vector<VisualPart>& parts, const Eigen::Matrix4f& view, const Eigen::Matrix4f& projection) {
@@ -353,8 +365,23 @@ struct Renderer::Impl {
     glUniformMatrix4fv(uniform("projection"), 1, GL_FALSE, projection.data());
     // Front to back, large surfaces (the table) last: llvmpipe then skips shading most hidden fragments.
     const Eigen::Vector3d eye = Eigen::Isometry3d(view.cast<double>()).inverse().translation();
+    // Parts whose bounding sphere lies wholly outside the view volume are not drawn: each draw costs llvmpipe its
+    // vertices and its setup even when no fragment comes of it. The planes of the volume, from the rows of the
+    // view-projection (Gribb and Hartmann): inside when every plane . (x, 1) >= 0.
+    const Eigen::Matrix4d clip_from_world = (projection * view).cast<double>();
+    Eigen::Matrix<double, 6, 4> planes;
+    for (int k = 0; k < 3; ++k) {
+      planes.row(2 * k) = clip_from_world.row(3) + clip_from_world.row(k);
+      planes.row(2 * k + 1) = clip_from_world.row(3) - clip_from_world.row(k);
+    }
+    for (int k = 0; k < 6; ++k) planes.row(k) /= planes.row(k).head<3>().norm();
     std::vector<const VisualPart*> order;
-    for (const VisualPart& p : parts) order.push_back(&p);
+    for (const VisualPart& p : parts) {
+      const double radius = boundingRadius(p);
+      const Eigen::Vector4d centre = p.pose.translation().homogeneous();
+      if (((planes * centre).array() < -radius).any()) continue;
+      order.push_back(&p);
+    }
     std::sort(order.begin(), order.end(), [&](const VisualPart* a, const VisualPart* b) {
       const bool big_a = a->size.maxCoeff() > 0.5, big_b = b->size.maxCoeff() > 0.5;
       if (big_a != big_b) return big_b;
@@ -392,35 +419,19 @@ struct Renderer::Impl {
     auto it = cameras.find(key);
     if (it != cameras.end()) return it->second;
     CameraMaps m;
-    const int w = camera.width(), h = camera.height();
-    m.map_x.create(h, w, CV_32FC1);
-    m.map_y.create(h, w, CV_32FC1);
-    std::vector<Eigen::Vector2d> rays(static_cast<size_t>(w) * h);
-    double max_x = 0, max_y = 0;
-    for (int v = 0; v < h; ++v) {
-      for (int u = 0; u < w; ++u) {
-        const Eigen::Vector2d n = camera.undistort(Eigen::Vector2d(u, v));
-        rays[static_cast<size_t>(v) * w + u] = n;
-        max_x = std::max(max_x, std::abs(n.x()));
-        max_y = std::max(max_y, std::abs(n.y()));
-      }
-    }
-    const double fx = cal.K[0], fy = cal.K[4];
-    m.canvas_width = 2 * static_cast<int>(std::ceil(max_x * fx)) + 5;
-    m.canvas_height = 2 * static_cast<int>(std::ceil(max_y * fy)) + 5;
+    CanvasMaps canvas = canvasMaps(camera, params.canvas_scale);
+    m.canvas_fx = params.canvas_scale * cal.K[0];
+    m.canvas_fy = params.canvas_scale * cal.K[4];
+    m.canvas_width = canvas.canvas.width;
+    m.canvas_height = canvas.canvas.height;
     m.canvas_cx = 0.5 * (m.canvas_width - 1);
     m.canvas_cy = 0.5 * (m.canvas_height - 1);
-    for (int v = 0; v < h; ++v) {
-      for (int u = 0; u < w; ++u) {
-        const Eigen::Vector2d& n = rays[static_cast<size_t>(v) * w + u];
-        m.map_x.at<float>(v, u) = static_cast<float>(fx * n.x() + m.canvas_cx);
-        // OpenGL's rows run bottom-up: the map reads the canvas as it comes back, without a flip.
-        m.map_y.at<float>(v, u) = static_cast<float>(m.canvas_height - 1 - (fy * n.y() + m.canvas_cy));
-      }
-    }
+    m.map_x = canvas.map_x;
+    m.map_y = canvas.map_y;
     cv::convertMaps(m.map_x, m.map_y, m.linear_xy, m.linear_frac, CV_16SC2, false);
     cv::Mat unused;
     cv::convertMaps(m.map_x, m.map_y, m.nearest_xy, unused, CV_16SC2, true);
+    m.colour_remap = BilinearRemap(m.map_x, m.map_y, cv::Size(m.canvas_width, m.canvas_height));
     m.target = makeTarget(m.canvas_width, m.canvas_height);
     m.depth_mask = makeDepthMask(m);
     m.rgba.create(m.canvas_height, m.canvas_width, CV_8UC4);
@@ -507,10 +518,21 @@ struct Renderer::Impl {
     for (int i = 0; i < spec.dots; ++i) {
       cv::circle(img, cv::Point2f(ux(rng), uy(rng)), 1, cv::Scalar(255), cv::FILLED, cv::LINE_AA);
     }
+    // Stored times cos^2 of the texel's angle off the axis, so the camera pass's fall-off with the axial depth z is
+    // the fall-off with the distance (d = z / cos). The border stays dark: points outside the pattern read it.
+    const double tan_x = std::tan(0.5 * spec.hfov), tan_y = tan_x / spec.aspect;
+    cv::Mat values(kPatternHeight, kPatternWidth, CV_8UC1, cv::Scalar(0));
+    for (int y = 1; y + 1 < kPatternHeight; ++y) {
+      for (int x = 1; x + 1 < kPatternWidth; ++x) {
+        const double nx = ((x + 0.5) / kPatternWidth * 2 - 1) * tan_x,
+                     ny = ((y + 0.5) / kPatternHeight * 2 - 1) * tan_y;
+        values.at<uint8_t>(y, x) = static_cast<uint8_t>(std::lround(img.at<uint8_t>(y, x) / (1 + nx * nx + ny * ny)));
+      }
+    }
     if (!pattern) glGenTextures(1, &pattern);
     glBindTexture(GL_TEXTURE_2D, pattern);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kPatternWidth, kPatternHeight, 0, GL_RED, GL_UNSIGNED_BYTE, img.data);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kPatternWidth, kPatternHeight, 0, GL_RED, GL_UNSIGNED_BYTE, values.data);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -520,7 +542,43 @@ struct Renderer::Impl {
   }
 };
 
+CanvasMaps canvasMaps(const CameraModel& camera, double scale) {
+  const Calibration cal = camera.calibration();
+  const int w = camera.width(), h = camera.height();
+  std::vector<Eigen::Vector2d> rays(static_cast<size_t>(w) * h);
+  double max_x = 0, max_y = 0;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const Eigen::Vector2d n = camera.undistort(Eigen::Vector2d(u, v));
+      rays[static_cast<size_t>(v) * w + u] = n;
+      max_x = std::max(max_x, std::abs(n.x()));
+      max_y = std::max(max_y, std::abs(n.y()));
+    }
+  }
+  const double fx = scale * cal.K[0], fy = scale * cal.K[4];
+  CanvasMaps m;
+  m.canvas = cv::Size(2 * static_cast<int>(std::ceil(max_x * fx)) + 5, 2 * static_cast<int>(std::ceil(max_y * fy)) + 5);
+  const double cx = 0.5 * (m.canvas.width - 1), cy = 0.5 * (m.canvas.height - 1);
+  m.map_x.create(h, w, CV_32FC1);
+  m.map_y.create(h, w, CV_32FC1);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const Eigen::Vector2d& n = rays[static_cast<size_t>(v) * w + u];
+      m.map_x.at<float>(v, u) = static_cast<float>(fx * n.x() + cx);
+      // OpenGL's rows run bottom-up: the map reads the canvas as it comes back, without a flip.
+      m.map_y.at<float>(v, u) = static_cast<float>(m.canvas.height - 1 - (fy * n.y() + cy));
+    }
+  }
+  return m;
+}
+
 Renderer::Renderer(const RenderParams& params) : impl_(std::make_unique<Impl>()) {
+  if (!(params.near > 0 && params.far > params.near && std::isfinite(params.far))) {
+    throw std::invalid_argument("renderer: needs 0 < near < far, finite");
+  }
+  if (!(params.canvas_scale >= 0.5 && params.canvas_scale <= 2)) {
+    throw std::invalid_argument("renderer: canvas_scale must lie in [0.5, 2]");
+  }
   impl_->params = params;
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
@@ -568,33 +626,31 @@ Renderer::Renderer(const RenderParams& params) : impl_(std::make_unique<Impl>())
   sphereMesh(v, idx);
   impl_->meshes[ShapeType::kSphere] = upload(v, idx);
   {
-    // Surface texture: 64^3 texels over a 192 mm tile, three octaves of tiling value noise (3, 12 and 48 mm
-    // cells: random lattices of 64, 16 and 4 per tile, trilinearly upsampled) summed 0.5 / 0.3 / 0.2.
-    const int n = 64;
+    // Surface texture: 256 x 256 texels (0.75 mm) over a 192 mm tile, three octaves of tiling value noise (3, 12
+    // and 48 mm cells: random lattices of 64, 16 and 4 per tile, bilinearly upsampled) summed 0.5 / 0.3 / 0.2. Two
+    // dimensional, on the plane of each face (vertex shader), and read at the nearest texel (the finest octave
+    // spans four). Measured on the benchmark's pairs without the projector: the 3D texture's trilinear lookup this
+    // replaces took 8 of their 22 ms.
+    const int n = 256;
     std::mt19937 rng(12345);
     std::uniform_real_distribution<float> unit(0.f, 1.f);
-    std::vector<float> sum(static_cast<size_t>(n) * n * n, 0.f);
+    std::vector<float> sum(static_cast<size_t>(n) * n, 0.f);
     const int lattices[3] = {64, 16, 4};
     const float weights[3] = {0.5f, 0.3f, 0.2f};
     for (int o = 0; o < 3; ++o) {
       const int m = lattices[o];
-      std::vector<float> lattice(static_cast<size_t>(m) * m * m);
+      std::vector<float> lattice(static_cast<size_t>(m) * m);
       for (float& v : lattice) v = unit(rng);
-      auto at = [&](int x, int y, int z) { return lattice[((z % m) * m + (y % m)) * m + (x % m)]; };
+      auto at = [&](int x, int y) { return lattice[(y % m) * m + (x % m)]; };
       const float step = static_cast<float>(m) / n;
-      for (int z = 0; z < n; ++z) {
-        for (int y = 0; y < n; ++y) {
-          for (int x = 0; x < n; ++x) {
-            const float fx = x * step, fy = y * step, fz = z * step;
-            const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy), z0 = static_cast<int>(fz);
-            const float ax = fx - x0, ay = fy - y0, az = fz - z0;
-            float v = 0;
-            for (int c = 0; c < 8; ++c) {
-              const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
-              v += at(x0 + dx, y0 + dy, z0 + dz) * (dx ? ax : 1 - ax) * (dy ? ay : 1 - ay) * (dz ? az : 1 - az);
-            }
-            sum[(static_cast<size_t>(z) * n + y) * n + x] += weights[o] * v;
-          }
+      for (int y = 0; y < n; ++y) {
+        for (int x = 0; x < n; ++x) {
+          const float fx = x * step, fy = y * step;
+          const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+          const float ax = fx - x0, ay = fy - y0;
+          const float v = (at(x0, y0) * (1 - ax) + at(x0 + 1, y0) * ax) * (1 - ay) +
+                          (at(x0, y0 + 1) * (1 - ax) + at(x0 + 1, y0 + 1) * ax) * ay;
+          sum[static_cast<size_t>(y) * n + x] += weights[o] * v;
         }
       }
     }
@@ -604,14 +660,13 @@ Renderer::Renderer(const RenderParams& params) : impl_(std::make_unique<Impl>())
     std::vector<uint8_t> values(sum.size());
     for (size_t i = 0; i < sum.size(); ++i) values[i] = static_cast<uint8_t>(std::lround((sum[i] - *lo) * scale));
     glGenTextures(1, &impl_->noise);
-    glBindTexture(GL_TEXTURE_3D, impl_->noise);
+    glBindTexture(GL_TEXTURE_2D, impl_->noise);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_R8, n, n, n, 0, GL_RED, GL_UNSIGNED_BYTE, values.data());
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
-      glTexParameteri(GL_TEXTURE_3D, wrap, GL_REPEAT);
-    }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, n, n, 0, GL_RED, GL_UNSIGNED_BYTE, values.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
   }
   impl_->projector_target = makeTarget(Impl::kPatternWidth, Impl::kPatternHeight);
   glEnable(GL_DEPTH_TEST);
@@ -626,7 +681,6 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
   Impl& r = *impl_;
   OSMesaMakeCurrent(r.context, r.dummy.data(), GL_UNSIGNED_BYTE, 16, 16);
   CameraMaps& maps = r.mapsFor(camera);
-  const Calibration cal = camera.calibration();
   auto use = [&](Impl::Variant variant) {
     r.program = r.programs[variant];
     glUseProgram(r.program);
@@ -634,7 +688,7 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
     glUniform3f(r.uniform("light_direction"), light.x(), light.y(), light.z());
     glUniform1f(r.uniform("ambient"), static_cast<float>(r.params.ambient));
     glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_3D, r.noise);
+    glBindTexture(GL_TEXTURE_2D, r.noise);
     glUniform1i(r.uniform("noise"), 2);
   };
 
@@ -683,18 +737,25 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
   use(projector ? Impl::kProjector : Impl::kPlain);
   if (projector) {
-    glUniformMatrix4fv(r.uniform("projector_view"), 1, GL_FALSE, projector_view.data());
-    glUniformMatrix4fv(r.uniform("projector_projection"), 1, GL_FALSE, projector_projection.data());
-    glUniform1f(r.uniform("projector_brightness"), static_cast<float>(projector->brightness));
+    // Clip coordinates to texel coordinates of the projector pass (x' = (x / w + 1) / 2 * width, likewise y),
+    // folded into one matrix with the projector's view and projection.
+    const Target& pt = r.projector_target;
+    Eigen::Matrix4f texel_from_clip = Eigen::Matrix4f::Identity();
+    texel_from_clip.row(0) << 0.5f * pt.width, 0, 0, 0.5f * pt.width;
+    texel_from_clip.row(1) << 0, 0.5f * pt.height, 0, 0.5f * pt.height;
+    const Eigen::Matrix4f projector_texel_from_world = texel_from_clip * projector_projection * projector_view;
+    glUniformMatrix4fv(r.uniform("projector_texel_from_world"), 1, GL_FALSE, projector_texel_from_world.data());
+    glUniform2i(r.uniform("projector_size"), pt.width, pt.height);
+    glUniform1f(r.uniform("projector_brightness"), static_cast<float>(projector->brightness * 0.09 / 255.0));
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, r.projector_target.depth_out);
-    glUniform1i(r.uniform("projector_depth"), 0);
+    glUniform1i(r.uniform("projector_seen"), 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, r.pattern);
     glUniform1i(r.uniform("projector_pattern"), 1);
   }
-  const Eigen::Matrix4f projection =
-      projectionOf(t.width, t.height, cal.K[0], cal.K[4], maps.canvas_cx, maps.canvas_cy, r.params.near, r.params.far);
+  const Eigen::Matrix4f projection = projectionOf(t.width, t.height, maps.canvas_fx, maps.canvas_fy, maps.canvas_cx,
+                                                  maps.canvas_cy, r.params.near, r.params.far);
   r.draw(parts, viewOf(world_from_optical), projection);
 
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -706,9 +767,7 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   RenderOutput out;
-  cv::Mat colour;
-  cv::remap(maps.rgba, colour, maps.linear_xy, maps.linear_frac, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-  cv::cvtColor(colour, out.colour, cv::COLOR_RGBA2RGB);
+  maps.colour_remap.apply(maps.rgba, out.colour);
   if (!with_depth) return out;
   // Depth: interpolated on surfaces (exact for a plane to well under a micrometre), nearest across edges, where
   // interpolation would invent points between the two surfaces.

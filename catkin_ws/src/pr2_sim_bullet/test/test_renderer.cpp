@@ -1,3 +1,4 @@
+#include "pr2_sim_bullet/bilinear_remap.h"
 #include "pr2_sim_bullet/renderer.h"
 #include "pr2_sim_bullet/stereo_rig.h"
 #include "pr2_sim_bullet/urdf_loader.h"
@@ -6,7 +7,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <string>
 
 using namespace pr2_sim_bullet;
@@ -281,4 +285,60 @@ TEST(StereoRig, AlternateModeLightsEveryOtherPairAndTheCamerasSeeTheFingertips) 
   rig.setMode(ProjectorMode::kOn);
   EXPECT_TRUE(rig.capture(world).projector_on);
   EXPECT_TRUE(rig.capture(world).projector_on);
+}
+
+TEST(BilinearRemap, MatchesExactBilinearInterpolationAndItsScalarPath) {
+  // A random source and a smooth warp with every fractional position (scaled and shifted like the distortion maps),
+  // on an output whose pixel count is no multiple of the SIMD group, with positions beyond the source clamped.
+  cv::Mat rgba(61, 83, CV_8UC4);
+  cv::RNG rng(5);
+  rng.fill(rgba, cv::RNG::UNIFORM, 0, 256);
+  const cv::Size out_size(77, 53);
+  cv::Mat map_x(out_size, CV_32FC1), map_y(out_size, CV_32FC1);
+  for (int v = 0; v < out_size.height; ++v) {
+    for (int u = 0; u < out_size.width; ++u) {
+      map_x.at<float>(v, u) = -1.5f + 1.1f * u + 0.003f * v * v;
+      map_y.at<float>(v, u) = -0.7f + 1.2f * v + 0.002f * u * u;
+    }
+  }
+  const BilinearRemap remap(map_x, map_y, rgba.size());
+  cv::Mat fast, scalar;
+  remap.apply(rgba, fast);
+  remap.applyScalar(rgba, scalar);
+  ASSERT_EQ(fast.type(), CV_8UC3);
+  ASSERT_EQ(fast.size(), out_size);
+  EXPECT_EQ(cv::norm(fast, scalar, cv::NORM_INF), 0) << "the AVX2 and the scalar paths differ";
+  double sum = 0, worst = 0;
+  for (int v = 0; v < out_size.height; ++v) {
+    for (int u = 0; u < out_size.width; ++u) {
+      const double x = std::clamp<double>(map_x.at<float>(v, u), 0, rgba.cols - 1);
+      const double y = std::clamp<double>(map_y.at<float>(v, u), 0, rgba.rows - 1);
+      const int x0 = std::min(static_cast<int>(x), rgba.cols - 2), y0 = std::min(static_cast<int>(y), rgba.rows - 2);
+      const double ax = x - x0, ay = y - y0;
+      for (int c = 0; c < 3; ++c) {
+        auto at = [&](int yy, int xx) { return static_cast<double>(rgba.at<cv::Vec4b>(yy, xx)[c]); };
+        const double exact = (at(y0, x0) * (1 - ax) + at(y0, x0 + 1) * ax) * (1 - ay) +
+                             (at(y0 + 1, x0) * (1 - ax) + at(y0 + 1, x0 + 1) * ax) * ay;
+        const double error = std::abs(fast.at<cv::Vec3b>(v, u)[c] - exact);
+        sum += error;
+        worst = std::max(worst, error);
+      }
+    }
+  }
+  // Weights in 1/64 and 1/128 steps on a random (worst-case sharp) image: within 3 grey levels, 0.6 on average.
+  EXPECT_LE(worst, 3.0);
+  EXPECT_LE(sum / (3.0 * out_size.area()), 0.6);
+  EXPECT_THROW(BilinearRemap(map_x, cv::Mat(), rgba.size()), std::invalid_argument);
+}
+
+TEST(Renderer, RejectsBadParameters) {
+  RenderParams params;
+  params.canvas_scale = 0.3;
+  EXPECT_THROW(Renderer{params}, std::invalid_argument);
+  params = RenderParams();
+  params.near = 0;
+  EXPECT_THROW(Renderer{params}, std::invalid_argument);
+  params = RenderParams();
+  params.far = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(Renderer{params}, std::invalid_argument);
 }

@@ -72,6 +72,8 @@ TEST(StereoImageProc, CloudDepthsMatchTheGroundTruth) {
   const double median = errors[errors.size() / 2], p90 = errors[errors.size() * 9 / 10];
   RecordProperty("points", static_cast<int>(errors.size()));
   RecordProperty("median_relative_error_permille", static_cast<int>(median * 1000));
+  RecordProperty("median_relative_error_ppm", static_cast<int>(median * 1e6));
+  RecordProperty("p90_relative_error_ppm", static_cast<int>(p90 * 1e6));
   EXPECT_LT(median, 0.01) << "median relative depth error";
   EXPECT_LT(p90, 0.04) << "90th percentile (block matching errs at depth edges)";
 }

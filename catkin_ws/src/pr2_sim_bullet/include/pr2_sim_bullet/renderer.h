@@ -33,6 +33,12 @@ struct RenderParams {
   double far = 6.0;                                                  ///< m
   Eigen::Vector3d light_direction = Eigen::Vector3d(0.3, 0.2, 1.0);  ///< towards the light, world frame
   double ambient = 0.35;  ///< share of the light that reaches faces turned away
+  /// Pixels of the pinhole canvas per image pixel at the image centre, in [0.5, 2]. Towards the edges the barrel
+  /// distortion packs more of the canvas into each image pixel (with 0.9, 1.37 canvas pixels across at the WGE100's
+  /// side edges, 1.42 x 1.29 at its corners). 0.9 draws 19 % fewer pixels than 1 (729 x 547 against 809 x 609 for
+  /// the WGE100) for a slight softening of the image centre only: 1 does not give a sharp centre either, as there
+  /// the pixels of an even-sized image fall half-way between canvas pixels and each is the mean of four.
+  double canvas_scale = 0.9;
 };
 
 /// One camera image.
@@ -68,6 +74,16 @@ class Renderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Where each pixel of a camera's distorted image looks on the pinhole canvas the renderer draws for it: a focal
+/// length in proportion to the camera's, the principal point at the canvas centre, the canvas just large enough for the
+/// whole distorted field (plus a margin of two pixels), its rows bottom-up as OpenGL reads them back.
+struct CanvasMaps {
+  cv::Size canvas;
+  cv::Mat map_x, map_y;  ///< CV_32FC1 of the camera's size: the canvas column and row each image pixel reads
+};
+/// @p scale: the canvas's focal length over the camera's (RenderParams::canvas_scale).
+CanvasMaps canvasMaps(const CameraModel& camera, double scale);
 
 /// Raw sensor output from a rendered colour image: what each pixel measures, either `bayer_bggr8` (one channel per
 /// pixel, B G / G R) or `mono8` (grey), plus Gaussian noise of @p noise_sd grey levels, quantised to 8 bits.

@@ -117,6 +117,13 @@ Simulator::Simulator(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
     encoding = "bayer_bggr8";
   }
   bayer_ = encoding == "bayer_bggr8";
+  // Canvas pixels per image pixel at the image centre (RenderParams::canvas_scale): 1 for the densest sampling.
+  pnh_.param("canvas_scale", render_params_.canvas_scale, render_params_.canvas_scale);
+  if (!(render_params_.canvas_scale >= 0.5 && render_params_.canvas_scale <= 2)) {
+    ROS_ERROR("~canvas_scale must lie in [0.5, 2], not %g; using %g", render_params_.canvas_scale,
+              RenderParams().canvas_scale);
+    render_params_.canvas_scale = RenderParams().canvas_scale;
+  }
 
   HandParams hand;
   // Bullet friction anchors on the fingertip pads (on by default): without them a heavy object held off its centre
@@ -197,7 +204,7 @@ Simulator::~Simulator() {
 void Simulator::run() {
   // The OpenGL context lives in this thread, which does all the rendering.
   try {
-    renderer_ = std::make_unique<Renderer>();
+    renderer_ = std::make_unique<Renderer>(render_params_);
     auto rig = std::make_unique<StereoRig>(*renderer_, CameraModel::wge100Gripper());
     std::lock_guard<std::mutex> lock(mutex_);
     rig->setMode(projector_mode_);

@@ -74,6 +74,7 @@ class Simulator {
   double camera_rate_ = 10.0, pressure_rate_ = 25.0, tf_rate_ = 50.0, real_time_factor_ = 1.0;
   bool bayer_ = true;
   double noise_sd_ = 2.0;
+  RenderParams render_params_;
   double next_camera_ = 0, next_pressure_ = 0, next_tf_ = 0, last_pressure_ = 0, time_offset_ = 0;
   ProjectorMode projector_mode_ = ProjectorMode::kAlternate;
   std::string world_frame_ = "world";
