@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace grasp_adjust {
 
@@ -144,10 +145,28 @@ pcl::PointCloud<pcl::PointNormal>::Ptr computeNormals(const pcl::PointCloud<pcl:
     *input = full;
   }
   const pcl::PointCloud<pcl::PointXYZ>& cloud = *input;
-  if (organised) {
-    // One estimator per thread, kept between calls: its integral images (several MB) are then reused instead of
-    // freshly mapped and page-faulted at every cloud (a fifth of the normals' time went to the kernel's page faults).
-    thread_local pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+  // PCL's integral-image estimator leaves a border of the smoothing size without normals on every side; on an image
+  // narrower than the border its border pass writes outside the output (a crash, seen with 8 x 6), and under twice
+  // the border it gives no normal at all. Such clouds (tiny ones; crops at an image corner) take the k-neighbours path.
+  const uint32_t min_side = 2 * static_cast<uint32_t>(std::max(0.f, params.normal_smoothing_size)) + 2;
+  if (organised && cloud.width >= min_side && cloud.height >= min_side) {
+    // One estimator per thread, kept between calls on images of one size: its integral images (several MB) are then
+    // reused instead of freshly mapped and page-faulted at every cloud (a fifth of the normals' time went to the
+    // kernel's page faults). A new one for another size: PCL 1.13's IntegralImage2D::setInput keeps its old width and
+    // height when a smaller image fits its buffers and then reads past the end of the smaller input (it crashed the
+    // pipeline's nodelet manager; test Prepare.NormalsOfASmallerImageAfterALargerOneOnTheSameThread).
+    using Estimator = pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal>;
+    struct CachedEstimator {
+      std::unique_ptr<Estimator> estimator;
+      uint32_t width = 0, height = 0;
+    };
+    thread_local CachedEstimator cached;
+    if (!cached.estimator || cached.width != cloud.width || cached.height != cloud.height) {
+      cached.estimator = std::make_unique<Estimator>();
+      cached.width = cloud.width;
+      cached.height = cloud.height;
+    }
+    Estimator& ne = *cached.estimator;
     ne.setNormalEstimationMethod(ne.AVERAGE_3D_GRADIENT);
     ne.setMaxDepthChangeFactor(params.normal_max_depth_change);
     ne.setNormalSmoothingSize(params.normal_smoothing_size);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -452,6 +453,34 @@ TEST(Prepare, SampleSpacingAndStrideFollowTheCamera) {
   off.max_normal_stride = 1;
   EXPECT_EQ(computeNormals(near, off)->width, 640u);
   EXPECT_EQ(sampleSpacing(pcl::PointCloud<pcl::PointXYZ>()), 0.f);
+}
+
+TEST(Prepare, NormalsOfASmallerImageAfterALargerOneOnTheSameThread) {
+  // computeNormals keeps one PCL estimator per thread. PCL 1.13's integral images keep the old width and height when
+  // a smaller image fits their buffers, and then read past the end of the smaller input: this crashed the pipeline's
+  // manager (pcl::IntegralImage2D::computeIntegralImages, a read just past a mapping). A large image, then smaller
+  // ones (the crops of the pipeline shrink and grow), must give the normals a fresh thread computes. 8 x 6 is smaller
+  // than the smoothing window: PCL's integral images crash on it, so it takes the unorganised path.
+  Scene scene;
+  const Eigen::Isometry3d camera = grasp_adjust::testing::lookAt({0, 0, 0.5}, {0, 0, 0});
+  PrepareParams params;
+  params.max_normal_stride = 1;
+  const auto large = grasp_adjust::testing::renderCloud(scene, camera, 640, 480, 320.0);
+  ASSERT_EQ(computeNormals(large, params)->width, 640u);
+  for (const auto& size : {std::make_pair(320, 240), std::make_pair(8, 6), std::make_pair(200, 300)}) {
+    const auto small = grasp_adjust::testing::renderCloud(scene, camera, size.first, size.second, 160.0);
+    const auto here = computeNormals(small, params);
+    pcl::PointCloud<pcl::PointNormal>::Ptr fresh;
+    std::thread([&] { fresh = computeNormals(small, params); }).join();
+    ASSERT_EQ(here->size(), fresh->size());
+    size_t finite = 0;
+    for (size_t i = 0; i < here->size(); ++i) {
+      const float a = (*here)[i].normal_z, b = (*fresh)[i].normal_z;
+      ASSERT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << size.first << " x " << size.second << ", " << i;
+      finite += std::isfinite(a) ? 1 : 0;
+    }
+    EXPECT_GT(finite, here->size() / 4) << size.first << " x " << size.second;
+  }
 }
 
 TEST(CellGrid, BuildIsAStableCountingSortOfItsCells) {

@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <mutex>
 #include <regex>
 #include <string>
 #include <vector>
@@ -45,12 +47,33 @@ class SimPickup : public ::testing::Test {
   }
 
   /// Sends @p goal and waits at most @p wall_timeout wall seconds (the sim clock may run at any rate).
+  /// On a timeout it prints the last phase the feedback named and the simulated time spent: a pickup still busy
+  /// (a reactive grasp with many adjustments took 79 s of the 83 s of one on 2026-12-18) reads differently there from
+  /// a stalled one.
   bool send(const pick_executive::PickupGoal& goal, double wall_timeout) {
-    client_.sendGoal(goal);
+    struct Progress {
+      std::mutex mutex;
+      std::string phase = "none";
+      int feedbacks = 0;
+    };
+    auto progress = std::make_shared<Progress>();  // the spinner's threads write it
+    client_.sendGoal(goal, PickupClient::SimpleDoneCallback(), PickupClient::SimpleActiveCallback(),
+                     [progress](const pick_executive::PickupFeedbackConstPtr& fb) {
+                       std::lock_guard<std::mutex> lock(progress->mutex);
+                       progress->phase = fb->phase_name;
+                       ++progress->feedbacks;
+                     });
+    const ros::Time sim_start = ros::Time::now();
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_timeout);
     while (ros::ok() && ros::WallTime::now() < end) {
       if (client_.getState().isDone()) return client_.getResult() != nullptr;
       ros::WallDuration(0.01).sleep();
+    }
+    {
+      std::lock_guard<std::mutex> lock(progress->mutex);
+      std::printf("no result within %.0f s wall: state %s, %d feedback(s), the last in phase %s, %.1f s simulated\n",
+                  wall_timeout, client_.getState().toString().c_str(), progress->feedbacks, progress->phase.c_str(),
+                  (ros::Time::now() - sim_start).toSec());
     }
     client_.cancelGoal();
     return false;

@@ -85,6 +85,10 @@ class SimScenarios : public ::testing::Test {
     ASSERT_TRUE(srv.response.success) << srv.response.message;
   }
 
+  /// clear_table with @p pregrasp on spread_top_2.yaml: both objects must end in the bin and the clearing stop
+  /// CLEARED because the head sees nothing left.
+  void clearSpreadTop2(uint8_t pregrasp);
+
   PickupClient pickup_{"pickup", true};
   ClearClient clear_{"clear_table", true};
 };
@@ -124,8 +128,9 @@ TEST_F(SimScenarios, AimedSidePickupTakesTheTeaBoxNotTheCanBeforeIt) {
   // The paper's figure 7: a soup can stands before the tea box the side pregrasp is aimed at. With ANY_OBJECT the
   // searches took the can in 26 of 30 trials (2026-12-17); with AIMED_OBJECT the grasp must stay on the box. One
   // aimed pickup succeeds about 2 in 3 (20 of 30 on 2026-12-18: the others miss or meet the can on a straight move),
-  // so up to three tries (scene loaded afresh), as for the plain side pickup above; taking the can fails at once.
-  constexpr int kTries = 3;
+  // so up to four tries (scene loaded afresh): three all failed in 1 of 9 runs of this file (2026-12-18), about the
+  // (1/3)^3 = 3.7 % expected; four fail in about 1.2 %. Taking the can fails at once.
+  constexpr int kTries = 4;
   pick_executive::PickupResultConstPtr r;
   GetObjectPoses::Response before, after;
   for (int k = 1; k <= kTries; ++k) {
@@ -240,16 +245,24 @@ TEST_F(SimScenarios, ClearTableDropsAllThreeObjectsIntoTheBin) {
   for (size_t i = 0; i < after.names.size(); ++i)
     EXPECT_EQ(after.location.at(i), GetObjectPoses::Response::IN_BIN) << after.names[i] << " not in the bin";
   EXPECT_EQ(r->stop_code, pick_executive::ClearTableResult::CLEARED) << r->stop_message;
-  EXPECT_EQ(r->objects_dropped, 3);
+  // objects_dropped counts what the executive let go of over the bin. An object that slips out on the way (the
+  // verdict "over the bin" finds the fingers closed) may still fall into the bin when it slips near it: a CI run of
+  // f7d9997 ended with all three in the bin and 2 dropped. So each object in the bin was either dropped there or lost
+  // on the way, and no more than three drops may be claimed.
+  const auto lost = std::count_if(r->attempts.begin(), r->attempts.end(), [](const pick_executive::PickupResult& a) {
+    return a.error_code == pick_executive::PickupResult::DROPPED_AFTER_LIFT &&
+           a.error_message.rfind("over the bin", 0) == 0;
+  });
+  EXPECT_LE(r->objects_dropped, 3);
+  EXPECT_GE(r->objects_dropped + lost, 3)
+      << r->objects_dropped << " dropped, " << lost << " lost on the way to the bin";
   EXPECT_EQ(feedback_attempts, static_cast<int>(r->attempts.size())) << "one attempt_done feedback per attempt";
 }
 
-TEST_F(SimScenarios, ClearTableWithAutoPregraspsReachesObjectsBeyondTheFixedView) {
-  // Two objects 20-25 cm from the workspace centre (beyond the fixed pregrasp's global search), one only 3.5 cm high:
-  // AUTO aims a pregrasp at each object the head cloud shows, so both end in the bin.
+void SimScenarios::clearSpreadTop2(uint8_t pregrasp) {
   load("spread_top_2.yaml");
   pick_executive::ClearTableGoal goal;
-  goal.pregrasp = pick_executive::PickupGoal::AUTO;
+  goal.pregrasp = pregrasp;
   goal.use_global = true;
   goal.use_reactive = true;
   goal.max_consecutive_failures = 4;
@@ -261,6 +274,19 @@ TEST_F(SimScenarios, ClearTableWithAutoPregraspsReachesObjectsBeyondTheFixedView
     EXPECT_EQ(after.location.at(i), GetObjectPoses::Response::IN_BIN) << after.names[i] << " not in the bin";
   EXPECT_EQ(r->stop_code, pick_executive::ClearTableResult::CLEARED) << r->stop_message;
   EXPECT_NE(r->stop_message.find("0 objects on the table"), std::string::npos) << r->stop_message;
+}
+
+TEST_F(SimScenarios, ClearTableWithAutoPregraspsReachesObjectsBeyondTheFixedView) {
+  // Two objects 20-25 cm from the workspace centre (beyond the fixed pregrasp's global search), one only 3.5 cm high:
+  // AUTO aims a pregrasp at each object the head cloud shows, so both end in the bin.
+  clearSpreadTop2(pick_executive::PickupGoal::AUTO);
+}
+
+TEST_F(SimScenarios, ClearTableFromTheFixedPregraspTurnsToTheHeadForObjectsBeyondItsView) {
+  // The same two objects with the fixed TOP pregrasp: its search finds nothing graspable there, but the head still
+  // sees both, so the clearing goes on with pregrasps aimed at them instead of calling the table clear (before
+  // 2026-12-18 it stopped CLEARED after the first look, both objects on the table).
+  clearSpreadTop2(pick_executive::PickupGoal::TOP);
 }
 
 }  // namespace

@@ -1204,7 +1204,7 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
     result->stop_code = code;
     result->stop_message = message;
   };
-  const bool automatic = goal.pregrasp == PickupGoal::AUTO;
+  bool automatic = goal.pregrasp == PickupGoal::AUTO;
   if (goal.pregrasp != PickupGoal::TOP && goal.pregrasp != PickupGoal::SIDE && !automatic)
     return stop(ClearTableResult::INVALID_GOAL,
                 "pregrasp must be TOP (0), SIDE (1) or AUTO (3), not " + std::to_string(goal.pregrasp));
@@ -1289,7 +1289,24 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
           ++f->second;
       }
     } else if (from_pregrasp && (s.code == PickupResult::NOTHING_SEEN || s.code == PickupResult::NO_VIABLE_GRASP)) {
-      return stop(ClearTableResult::CLEARED, "nothing graspable seen: " + s.message);
+      // One view from the fixed pregrasp can miss what is left. Seen in a rostest run on clutter_top_3 (2026-12-18):
+      // the first object slipped out on the way to the bin and fell back; the next look found 2437 points within reach
+      // but no grasp, and the table was called clear with all three objects on it. The head's wider view decides; if it
+      // sees objects, the rest of the clearing aims a pregrasp at each of them (as AUTO does). Without a head cloud the
+      // fixed view's verdict stands.
+      std::vector<TabletopCluster> clusters;
+      pcl::PointCloud<pcl::PointXYZ> head;
+      const Status h = headClusters(&clusters, &head);
+      if (!h.ok() || clusters.empty())
+        return stop(ClearTableResult::CLEARED, "nothing graspable seen: " + s.message +
+                                                   (h.ok() ? "; the head sees no object on the table either"
+                                                           : "; no head view to check (" + h.message + ")"));
+      ROS_WARN(
+          "pick_executive: clear_table: nothing graspable from the fixed pregrasp (%s), but the head sees %zu "
+          "object(s) on the table: aiming the next pregrasps at them",
+          s.message.c_str(), clusters.size());
+      automatic = true;
+      pickup.pregrasp = PickupGoal::AUTO;
     }
     if (++failures >= max_failures)
       return stop(ClearTableResult::TOO_MANY_FAILURES,
