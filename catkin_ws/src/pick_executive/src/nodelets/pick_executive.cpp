@@ -1273,6 +1273,7 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
     // move to a new pregrasp something had been seen, so a failure there is a failed pickup.
     const bool from_pregrasp =
         std::find(r.phase_names.begin(), r.phase_names.end(), "MOVE_TO_NEW_PREGRASP") == r.phase_names.end();
+    bool look_only = false;
     if (automatic) {
       // The head still saw an object there: count the failure against it, so that it is given up after
       // ~auto_give_up tries; "cleared" is only the head seeing nothing (left) on the table.
@@ -1307,8 +1308,12 @@ void PickExecutive::clear(const ClearTableGoal& goal, ClearTableResult* result) 
           s.message.c_str(), clusters.size());
       automatic = true;
       pickup.pregrasp = PickupGoal::AUTO;
+      // A look, not a failed grasp: it does not count towards max_consecutive_failures (measured on a generated
+      // pile, 2026-12-18: after three grasps that closed on nothing it was the fourth failure in a row and ended the
+      // clearing before the head's first pregrasp). It happens once per clearing.
+      look_only = true;
     }
-    if (++failures >= max_failures)
+    if (!look_only && ++failures >= max_failures)
       return stop(ClearTableResult::TOO_MANY_FAILURES,
                   std::to_string(failures) + " pickups in a row failed, the last: " + s.message);
     const Status back = retreat();
