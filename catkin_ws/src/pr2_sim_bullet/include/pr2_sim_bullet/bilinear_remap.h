@@ -33,8 +33,6 @@ class BilinearRemap {
   /// The same without AVX2, bit for bit (used where the CPU lacks it; public for the test that compares the two).
   void applyScalar(const cv::Mat& rgba, cv::Mat& rgb) const;
 
-  cv::Size size() const { return size_; }
-
  private:
   cv::Size size_, source_size_;
   std::vector<int32_t> offset_;    ///< per output pixel: index of the top-left source texel
