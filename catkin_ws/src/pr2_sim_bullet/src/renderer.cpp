@@ -64,19 +64,26 @@ void main() {
 
 // Colour: the object's colour times a fixed multi-scale value-noise texture (so stereo finds texture on plain frames;
 // its nearest texel, as it is smooth over four texels or more and a filtered lookup costs llvmpipe far more) times
-// the Lambert shade, plus (PROJECTOR) the projector's dots where the projector sees the surface. DEPTH_ONLY is the
-// projector's own pass (its linear depth, for the line of sight). The variants are separate programs because
-// llvmpipe evaluates both sides of a branch on a uniform. Output 1 is the linear depth along the optical axis.
+// the Lambert shade, plus (PROJECTOR) the projector's dots where the projector sees the surface. PROJECTOR_PASS is
+// the projector's own pass: per texel of its pattern, the pattern's value and the linear depth of what it lights, so
+// that the camera pass reads both in one lookup. DEPTH_ONLY draws the depth mask. The variants are separate programs
+// because llvmpipe evaluates both sides of a branch on a uniform. Output 1 is the linear depth along the optical axis.
+//
+// Texture reads, measured on the benchmark's pairs (2026-12-18): the noise through texture() at its nearest texel is
+// about 1.5 ms a pair faster than the same texels through texelFetch(); the dots and the projector's depth in one
+// filtered read of a two-channel target 1.3 ms faster than a filtered read of the pattern and a second, nearest read of
+// a depth target.
 const char* kFragmentShader = R"(
 in vec2 surface_uv;
 in float shade;
 in vec3 projector_xyw;
 uniform vec3 colour;
 uniform float seed;
-uniform sampler2D projector_seen;
 uniform ivec2 projector_size;
 uniform sampler2D projector_pattern;
+uniform sampler2D projector_light;
 uniform float projector_brightness;
+uniform float projector_depth_scale;
 uniform sampler2D noise;
 layout(location = 0) out vec4 frag_colour;
 layout(location = 1) out float frag_depth;
@@ -84,25 +91,31 @@ void main() {
   // The depth along the optical axis is the clip w of our projections, and gl_FragCoord.w is its inverse: one
   // varying fewer to interpolate.
   frag_depth = 1.0 / gl_FragCoord.w;
-#ifdef DEPTH_ONLY
+#if defined(DEPTH_ONLY)
   frag_colour = vec4(0.0);
+#elif defined(PROJECTOR_PASS)
+  // The pass is drawn at the pattern's size, so this fragment's texel is the pattern's. Depth over the scale fits the
+  // unsigned normalised target (16 bits: 0.09 mm steps over 6 m).
+  frag_colour = vec4(texelFetch(projector_pattern, ivec2(gl_FragCoord.xy), 0).r, frag_depth / projector_depth_scale,
+                     0.0, 0.0);
 #else
   // seed 0: a plain surface.
-  float texture_level = seed > 0.0 ? 0.35 + 0.65 * texelFetch(noise, ivec2(surface_uv * 256.0) & 255, 0).r : 1.0;
+  float texture_level = seed > 0.0 ? 0.35 + 0.65 * texture(noise, surface_uv).r : 1.0;
   vec3 c = colour * (texture_level * shade);
 #ifdef PROJECTOR
   {
-    // Depth along the projector's axis, and the texel of the projector's pass this point lies on (read nearest, as
-    // a shadow map must be).
+    // Depth along the projector's axis, and the texel of the projector's pass this point lies on.
     float z = projector_xyw.z, inverse_z = 1.0 / z;
     vec2 texel = projector_xyw.xy * inverse_z;
-    float seen = texelFetch(projector_seen, clamp(ivec2(texel), ivec2(0), projector_size - 1), 0).r;
-    // The dots filtered (read nearest, they move in steps of a texel, 1.3 camera pixels, as the surface moves:
-    // Debian's stereo_image_proc then errs 40 % more). Points off the pattern read its border, which is dark. Lit
-    // when the projector sees this surface (not something in front of it), fading with the square of the distance
-    // (the pattern holds the 1 / (1 + x^2 + y^2) that turns the axial depth into the distance; the brightness the
-    // 0.09 m^2 of its reference distance).
-    float dots = texture(projector_pattern, texel / vec2(projector_size)).r;
+    // The dots and the depth the projector sees there, both filtered in one read (the dots read nearest move in
+    // steps of a texel, 1.3 camera pixels, as the surface moves: Debian's stereo_image_proc then errs 40 % more).
+    // The filtered depth is exact on a plane; within a texel of an occluder's edge it lies between the two surfaces,
+    // which darkens a texel's width more of the surface behind: a shadow's edge a texel softer. Points off the
+    // pattern read its border, which is dark. Lit when the projector sees this surface (not something in front of
+    // it), fading with the square of the distance (the pattern holds the 1 / (1 + x^2 + y^2) that turns the axial
+    // depth into the distance; the brightness the 0.09 m^2 of its reference distance).
+    vec2 light = texture(projector_light, texel / vec2(projector_size)).rg;
+    float dots = light.r, seen = light.g * projector_depth_scale;
     bool seen_here = z > 0.0 && z <= seen + 0.001 + 0.004 * z;
     float lit = seen_here ? dots * projector_brightness * (inverse_z * inverse_z) : 0.0;
     c += vec3(lit);
@@ -253,7 +266,7 @@ struct Target {
   int width = 0, height = 0;
 };
 
-Target makeTarget(int width, int height) {
+Target makeTarget(int width, int height, GLenum colour_format = GL_RGBA8) {
   Target t;
   t.width = width;
   t.height = height;
@@ -261,7 +274,7 @@ Target makeTarget(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
   glGenTextures(1, &t.colour);
   glBindTexture(GL_TEXTURE_2D, t.colour);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexImage2D(GL_TEXTURE_2D, 0, colour_format, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.colour, 0);
   glGenTextures(1, &t.depth_out);
   glBindTexture(GL_TEXTURE_2D, t.depth_out);
@@ -311,8 +324,8 @@ struct Renderer::Impl {
   RenderParams params;
   OSMesaContext context = nullptr;
   std::vector<unsigned char> dummy;
-  enum Variant { kDepthOnly = 0, kPlain, kProjector };
-  GLuint programs[3] = {0, 0, 0};
+  enum Variant { kDepthOnly = 0, kPlain, kProjector, kProjectorPass };
+  GLuint programs[4] = {0, 0, 0, 0};
   GLuint program = 0;  // the one in use
   std::map<ShapeType, Mesh> meshes;
   std::map<std::tuple<int, int, double, double, double, double, std::array<double, 5>>, CameraMaps> cameras;
@@ -511,6 +524,7 @@ struct Renderer::Impl {
 
   void makePattern(const ProjectorSpec& spec) {
     if (pattern && pattern_seed == spec.seed && pattern_dots == spec.dots) return;
+    shadow_valid = false;  // the projector pass holds the pattern's values
     // Round dots about 2.4 texels across: each spans a few camera pixels at any distance, as the grating's do.
     cv::Mat img(kPatternHeight, kPatternWidth, CV_8UC1, cv::Scalar(0));
     std::mt19937 rng(spec.seed);
@@ -598,8 +612,8 @@ Renderer::Renderer(const RenderParams& params) : impl_(std::make_unique<Impl>())
     OSMesaDestroyContext(impl_->context);
     throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
   }
-  const char* defines[3] = {"#define DEPTH_ONLY\n", "", "#define PROJECTOR\n"};
-  for (int k = 0; k < 3; ++k) {
+  const char* defines[4] = {"#define DEPTH_ONLY\n", "", "#define PROJECTOR\n", "#define PROJECTOR_PASS\n"};
+  for (int k = 0; k < 4; ++k) {
     const GLuint vs = compile(GL_VERTEX_SHADER, defines[k], kVertexShader);
     const GLuint fs = compile(GL_FRAGMENT_SHADER, defines[k], kFragmentShader);
     const GLuint prog = glCreateProgram();
@@ -668,7 +682,13 @@ Renderer::Renderer(const RenderParams& params) : impl_(std::make_unique<Impl>())
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
   }
-  impl_->projector_target = makeTarget(Impl::kPatternWidth, Impl::kPatternHeight);
+  // The projector pass: the pattern's value and the depth it lights (PROJECTOR_PASS), read filtered.
+  impl_->projector_target = makeTarget(Impl::kPatternWidth, Impl::kPatternHeight, GL_RG16);
+  glBindTexture(GL_TEXTURE_2D, impl_->projector_target.colour);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glEnable(GL_DEPTH_TEST);
 }
 
@@ -694,7 +714,8 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
 
   Eigen::Matrix4f projector_view = Eigen::Matrix4f::Identity(), projector_projection = Eigen::Matrix4f::Identity();
   if (projector) {
-    // Pass 1: what the projector sees (its linear depth), for the line-of-sight test of pass 2.
+    // Pass 1: what the projector lights, per texel of its pattern the pattern's value and the linear depth of the
+    // surface there (for the line-of-sight test of pass 2).
     r.makePattern(*projector);
     const Target& pt = r.projector_target;
     const double pfx = 0.5 * pt.width / std::tan(0.5 * projector->hfov);
@@ -706,14 +727,17 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
     // The two cameras of a pair see the same projector pass: redraw it only when the projector or a part moved.
     if (!r.shadow_valid || !(r.shadow_pose.matrix() == projector->pose.matrix()) || !sameParts(r.shadow_parts, parts)) {
       glBindFramebuffer(GL_FRAMEBUFFER, pt.fbo);
-      // Only the linear depth is used from this pass.
-      const GLenum depth_only[2] = {GL_NONE, GL_COLOR_ATTACHMENT1};
-      glDrawBuffers(2, depth_only);
+      const GLenum light_only[2] = {GL_COLOR_ATTACHMENT0, GL_NONE};
+      glDrawBuffers(2, light_only);
       glViewport(0, 0, pt.width, pt.height);
-      const float far_depth[4] = {static_cast<float>(r.params.far * 10), 0, 0, 0};
-      glClearBufferfv(GL_COLOR, 1, far_depth);
+      const float nothing_seen[4] = {0, 1, 0, 0};
+      glClearBufferfv(GL_COLOR, 0, nothing_seen);
       glClear(GL_DEPTH_BUFFER_BIT);
-      use(Impl::kDepthOnly);
+      use(Impl::kProjectorPass);
+      glUniform1f(r.uniform("projector_depth_scale"), static_cast<float>(r.params.far));
+      glActiveTexture(GL_TEXTURE1);
+      glBindTexture(GL_TEXTURE_2D, r.pattern);
+      glUniform1i(r.uniform("projector_pattern"), 1);
       r.draw(parts, projector_view, projector_projection);
       r.shadow_valid = true;
       r.shadow_pose = projector->pose;
@@ -747,12 +771,10 @@ RenderOutput Renderer::render(const CameraModel& camera, const Eigen::Isometry3d
     glUniformMatrix4fv(r.uniform("projector_texel_from_world"), 1, GL_FALSE, projector_texel_from_world.data());
     glUniform2i(r.uniform("projector_size"), pt.width, pt.height);
     glUniform1f(r.uniform("projector_brightness"), static_cast<float>(projector->brightness * 0.09 / 255.0));
+    glUniform1f(r.uniform("projector_depth_scale"), static_cast<float>(r.params.far));
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, r.projector_target.depth_out);
-    glUniform1i(r.uniform("projector_seen"), 0);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, r.pattern);
-    glUniform1i(r.uniform("projector_pattern"), 1);
+    glBindTexture(GL_TEXTURE_2D, r.projector_target.colour);
+    glUniform1i(r.uniform("projector_light"), 0);
   }
   const Eigen::Matrix4f projection = projectionOf(t.width, t.height, maps.canvas_fx, maps.canvas_fy, maps.canvas_cx,
                                                   maps.canvas_cy, r.params.near, r.params.far);

@@ -199,6 +199,25 @@ objects:
   EXPECT_EQ(shadow_dots, 0) << "no dots where the projector has no line of sight";
 }
 
+// The projector pass holds the pattern's values and is kept while nothing moves: a new pattern must redraw it.
+TEST(Renderer, ANewPatternLightsTheSceneAlthoughNothingMoved) {
+  World world;
+  world.load(parseScene(kScene, "render.yaml"));
+  Renderer renderer;
+  const CameraModel camera = CameraModel::wge100Gripper();
+  const Eigen::Isometry3d optical = opticalFrameLookingAt({0.22, 0.0, 0.98}, {0.47, 0.0, 0.77});
+  ProjectorSpec projector;
+  projector.pose = opticalFrameLookingAt({0.22, 0.02, 0.98}, {0.47, 0.02, 0.77});
+  const std::vector<VisualPart> parts = world.visuals();
+  const cv::Mat first = renderer.render(camera, optical, parts, &projector).colour;
+  projector.seed += 1;
+  const cv::Mat other = renderer.render(camera, optical, parts, &projector).colour;
+  projector.seed -= 1;
+  const cv::Mat again = renderer.render(camera, optical, parts, &projector).colour;
+  EXPECT_GT(cv::norm(first, other, cv::NORM_L1) / first.total(), 1.0) << "another pattern, other dots";
+  EXPECT_EQ(cv::norm(first, again, cv::NORM_INF), 0) << "the same pattern, the same image";
+}
+
 TEST(Renderer, TexturedSurfacesAndRawBayerImages) {
   World world;
   world.load(parseScene(kScene, "render.yaml"));
