@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <tuple>
 
 namespace pr2_sim_bullet {
 
@@ -283,6 +284,8 @@ void Hand::postStep() {
   contact_force_ = 0;
   std::map<const btCollisionObject*, double> by_body;
   std::map<const btCollisionObject*, btVector3> point_of;
+  // Per other body, its hardest contact point on the hand: the hand body and the point in its frame.
+  std::map<const btCollisionObject*, std::tuple<double, const btCollisionObject*, btVector3>> hardest_on_hand;
   btDispatcher& dispatcher = *world_.getDispatcher();
   const btCollisionObject* tips[2] = {tips_[0].body.get(), tips_[1].body.get()};
   const btCollisionObject* palm = palm_.body.get();
@@ -302,6 +305,12 @@ void Hand::postStep() {
       contact_force_ += force;
       by_body[other] += force;
       point_of[other] = a_hand ? p.getPositionWorldOnA() : p.getPositionWorldOnB();
+      auto& [hardest_force, on, local] = hardest_on_hand[other];
+      if (force > hardest_force) {
+        hardest_force = force;
+        on = hand;
+        local = a_hand ? p.m_localPointA : p.m_localPointB;
+      }
       for (int f = 0; f < 2; ++f) {
         if (hand != tips[f]) continue;
         FingertipContact c;
@@ -339,6 +348,9 @@ void Hand::postStep() {
     if (hardest) {
       move_.contact_body = nameOf(hardest);
       move_.contact_point = fromBullet(point_of[hardest]);
+      const auto& [unused, on, local] = hardest_on_hand[hardest];
+      move_.contact_hand_link = on == palm ? "palm" : on == tips[0] ? "left fingertip" : "right fingertip";
+      move_.contact_point_in_link = fromBullet(local);
     }
   };
   if (stop_on_contact_ && contact_force_ > stop_force_) {

@@ -140,6 +140,11 @@ TEST(Hand, GuardedMoveStopsOnTheTable) {
   w.startMove(down, 0.05, true);
   EXPECT_EQ(runMove(w, 10.0), MoveStatus::State::kContact);
   EXPECT_EQ(w.moveStatus().contact_body, "table");
+  // It pushes on a fingertip's end face (the tip link's box reaches 32 mm along its x).
+  const MoveStatus& stop = w.moveStatus();
+  EXPECT_TRUE(stop.contact_hand_link == "left fingertip" || stop.contact_hand_link == "right fingertip")
+      << stop.contact_hand_link;
+  EXPECT_NEAR(stop.contact_point_in_link.x(), 0.032, 0.002);
   // Fingertips (0.186 m ahead of the palm origin) stopped within a few mm of the table top.
   EXPECT_NEAR(w.palmPose().translation().z() - 0.186, 0.75, 0.005);
   // Without the guard the arm pushes with its force limit and the move ends blocked, not through the table.
@@ -214,7 +219,8 @@ TEST(Hand, HoldsACanGraspedFromTheTopThroughTheLift) {
 TEST(Hand, HoldsAHeavyCartonGraspedOffCentreFromTheTopThroughTheCarry) {
   // The clutter scenes' 0.98 kg milk carton (7 x 7 x 19.5 cm), a top grasp 4 cm deep, 1 cm off its axis along Gz,
   // squeezed with the pick executive's 50 N hold, lifted 20 cm and carried 65 cm sideways at 0.1 m/s. Without the
-  // pads' friction anchors it creeps down out of the pads and falls (measured: 11 of 12 such cases); with them it stays.
+  // pads' friction anchors it creeps down out of the pads and falls (measured: 11 of 12 such cases); with them it
+  // stays.
   const Eigen::Isometry3d down(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
   const char* scene = R"(
 table: {height: 0.75, centre: [0.6, 0.0], size: [1.2, 0.8]}

@@ -76,6 +76,10 @@ struct MoveStatus {
   std::string contact_body;                                 ///< the body pushing hardest on the hand at the end
   Eigen::Vector3d contact_point = Eigen::Vector3d::Zero();  ///< world frame
   double contact_force = 0;                                 ///< N, total on the hand at the end
+  /// Where that body pushes hardest: "palm", "left fingertip" or "right fingertip" (empty without a contact), and
+  /// the point in that link's frame, m (says which face of which link an unsensed stop came from).
+  std::string contact_hand_link;
+  Eigen::Vector3d contact_point_in_link = Eigen::Vector3d::Zero();
 };
 
 /// State of the fingers.

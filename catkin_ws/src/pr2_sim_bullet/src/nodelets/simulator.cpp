@@ -377,16 +377,23 @@ void Simulator::updateActions() {
     result.contact_link = s.contact_body;
     result.contact_force = s.contact_force;
     move_active_ = false;
+    // Which link it pushed and where (mm in the link's frame): an unsensed stop's cause, in the client's logs.
+    const std::string where = s.contact_hand_link.empty()
+                                  ? std::string()
+                                  : " on the " + s.contact_hand_link + " at (" +
+                                        std::to_string(std::lround(1000 * s.contact_point_in_link.x())) + ", " +
+                                        std::to_string(std::lround(1000 * s.contact_point_in_link.y())) + ", " +
+                                        std::to_string(std::lround(1000 * s.contact_point_in_link.z())) + ") mm";
     if (s.state == MoveStatus::State::kReached) {
       result.outcome = MoveGripperResult::REACHED;
       move_server_->setSucceeded(result, "reached");
     } else if (s.state == MoveStatus::State::kContact) {
       result.outcome = MoveGripperResult::CONTACT;
-      result.message = "stopped by contact with " + s.contact_body;
+      result.message = "stopped by contact with " + s.contact_body + where;
       move_server_->setSucceeded(result, result.message);
     } else {
       result.outcome = MoveGripperResult::BLOCKED;
-      result.message = "blocked" + (s.contact_body.empty() ? std::string() : " by " + s.contact_body);
+      result.message = "blocked" + (s.contact_body.empty() ? std::string() : " by " + s.contact_body + where);
       move_server_->setAborted(result, result.message);
     }
   }
