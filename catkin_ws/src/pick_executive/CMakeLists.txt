@@ -12,6 +12,7 @@ find_package(catkin REQUIRED COMPONENTS actionlib actionlib_msgs geometry_msgs g
   pcl_conversions pluginlib reactive_tactile roscpp sensor_msgs tf2_eigen tf2_ros tf2_sensor_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters search segmentation)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 catkin_python_setup()
 
 add_action_files(FILES ClearTable.action Pickup.action)
@@ -22,15 +23,15 @@ catkin_package(
   LIBRARIES pick_executive_core
   CATKIN_DEPENDS actionlib actionlib_msgs geometry_msgs grasp_adjust message_runtime nodelet pcl_conversions
     reactive_tactile roscpp sensor_msgs tf2_eigen tf2_ros tf2_sensor_msgs
-  DEPENDS EIGEN3 PCL)
+  DEPENDS EIGEN3 OpenCV PCL)
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 
 # ROS-free core: pregrasps, back-off, hold verdict, tabletop clusters for the AUTO pregrasp.
 add_library(pick_executive_core src/pick_core.cpp src/tabletop.cpp)
 # grasp_adjust: its ROS-free core only (the gripper box model the tabletop code poses).
-target_link_libraries(pick_executive_core ${PCL_LIBRARIES} ${grasp_adjust_LIBRARIES})
+target_link_libraries(pick_executive_core ${OpenCV_LIBRARIES} ${PCL_LIBRARIES} ${grasp_adjust_LIBRARIES})
 
 # ROS layer.
 add_library(pick_executive_nodelets src/nodelets/pick_executive.cpp src/nodelets/pick_executive_nodelet.cpp)

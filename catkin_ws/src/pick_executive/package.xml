@@ -30,6 +30,7 @@
   <depend>tf2_ros</depend>
   <depend>tf2_sensor_msgs</depend>
   <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
   <!-- launch/sim_pipeline.launch starts the stereo chain and the simulator -->
   <exec_depend>gripper_stereo_driver</exec_depend>
   <!-- the experiment runner (scripts/run_experiments) -->

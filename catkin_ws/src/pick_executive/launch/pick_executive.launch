@@ -4,6 +4,8 @@
   <arg name="manager" default="pick_manager"/>
   <arg name="start_manager" default="true"/>
   <arg name="cloud" default="gripper_stereo/points2"/>
+  <arg name="image" default="gripper_stereo/left/image_raw"
+       doc="the gripper camera's raw left image, the frames its clouds are made of (timing only: frame-to-grasp latency)"/>
   <arg name="head_cloud" default="head_stereo/points2" doc="the head's cloud, for AUTO pregrasps (read once per pickup)"/>
   <arg name="table_height" default="0.75"/>
   <arg name="hand_model" default="$(find grasp_adjust)/config/gripper_model.yaml"
@@ -27,6 +29,7 @@
     <rosparam param="workspace_centre" subst_value="true">$(arg workspace_centre)</rosparam>
     <rosparam param="bin_position" subst_value="true">$(arg bin_position)</rosparam>
     <remap from="cloud" to="$(arg cloud)"/>
+    <remap from="image" to="$(arg image)"/>
     <remap from="head_cloud" to="$(arg head_cloud)"/>
     <remap from="move_gripper" to="$(arg move_action)"/>
     <remap from="gripper_command" to="$(arg gripper_action)"/>

@@ -77,6 +77,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="false"/>
     <arg name="cloud" value="$(arg camera)/points2"/>
+    <arg name="image" value="$(arg camera)/left/image_raw"/>
     <arg name="head_cloud" value="$(arg head_cloud)"/>
     <arg name="table_height" value="$(arg table_height)"/>
     <arg name="move_action" value="$(arg move_action)"/>

@@ -4,7 +4,7 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
 
-#include <Eigen/Eigenvalues>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +19,7 @@ std::string TabletopParams::validate() const {
     return "tabletop: voxel > 0 and tolerance > voxel / 2 required";
   if (min_points < 1) return "tabletop: min_points must be >= 1";
   if (well_seen_points < 0) return "tabletop: well_seen_points must be >= 0";
+  if (!(top_band > 0) || !std::isfinite(top_band)) return "tabletop: top_band must be positive";
   return {};
 }
 
@@ -63,24 +64,33 @@ std::vector<TabletopCluster> segmentTabletop(const pcl::PointCloud<pcl::PointXYZ
       c.max = c.max.cwiseMax(p);
     }
     c.centroid /= static_cast<double>(c.points);
-    // Horizontal spread: the eigenvector of the smaller eigenvalue is the narrow direction.
-    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    // Horizontal outline: the minimum-area rectangle, seen from above (OpenCV's rotating calipers), of the cluster's
+    // top band. Its sides lie along a box's faces, which the fingers must close across (a grasp across a corner
+    // pushes the box away); the principal axes of a near-square box's points follow where the head saw its sides
+    // instead (a lying 10 x 8.5 cm spam can came out 45 deg off, 11 x 13 cm, in the pile runs of 2026-12-18). The
+    // top band is the highest object of a cluster that merged two (a spam can touching a lower foam ball).
+    std::vector<cv::Point2f> xy;
+    xy.reserve(idx.indices.size());
     for (int i : idx.indices) {
-      const Eigen::Vector2d d = filtered->points[i].getVector3fMap().head<2>().cast<double>() - c.centroid.head<2>();
-      cov += d * d.transpose();
+      const pcl::PointXYZ& p = filtered->points[i];
+      if (p.z >= c.max.z() - params.top_band) xy.emplace_back(p.x, p.y);
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-    c.minor_axis = eig.eigenvectors().col(0).normalized();
-    // Extents along the minor axis (width) and across it (length), in one pass.
-    const Eigen::Vector2d major(-c.minor_axis.y(), c.minor_axis.x());
-    Eigen::Array2d lo = Eigen::Array2d::Constant(1e9), hi = -lo;
-    for (int i : idx.indices) {
-      const Eigen::Vector2d q = filtered->points[i].getVector3fMap().head<2>().cast<double>();
-      const Eigen::Array2d s(c.minor_axis.dot(q), major.dot(q));
-      lo = lo.min(s), hi = hi.max(s);
+    // A band of a few points is a spike of stereo noise above the object, not its top: the whole cluster instead.
+    if (xy.size() < static_cast<size_t>(params.min_points)) {
+      xy.clear();
+      for (int i : idx.indices) xy.emplace_back(filtered->points[i].x, filtered->points[i].y);
     }
-    c.width = hi[0] - lo[0];
-    c.length = hi[1] - lo[1];
+    const cv::RotatedRect rect = cv::minAreaRect(xy);
+    const double angle = rect.angle * M_PI / 180.0;  // of the side whose length is rect.size.width
+    const Eigen::Vector2d side(std::cos(angle), std::sin(angle));
+    const bool width_first = rect.size.width <= rect.size.height;
+    c.minor_axis = width_first ? side : Eigen::Vector2d(-side.y(), side.x());
+    c.width = std::min(rect.size.width, rect.size.height);
+    c.length = std::max(rect.size.width, rect.size.height);
+    std::vector<cv::Point2f> hull;
+    cv::convexHull(xy, hull);
+    const double rect_area = static_cast<double>(rect.size.area());
+    c.fill = rect_area > 0 ? std::min(1.0, cv::contourArea(hull) / rect_area) : 1.0;
     out.push_back(c);
   }
   const size_t well_seen = static_cast<size_t>(std::max(0, params.well_seen_points));

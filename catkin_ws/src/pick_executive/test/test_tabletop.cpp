@@ -52,6 +52,51 @@ TEST(Tabletop, TwoBoxesTwoClustersNearestFirst) {
   EXPECT_NEAR(clusters[0].width, 0.03, 0.006);
 }
 
+TEST(Tabletop, ANearSquareBoxIsOutlinedAlongItsFacesAlsoBesideALowerObject) {
+  // A lying spam can (10 x 8.5 cm, 6 cm high) turned 56 deg, as the head sees it: the top and, densely, the two
+  // faces towards the head (its points seen edge-on, along two sides of the outline).
+  Workspace ws;
+  pcl::PointCloud<pcl::PointXYZ> cloud = table();
+  const double yaw = 0.98, c = std::cos(yaw), s = std::sin(yaw), step = 0.004;
+  auto put = [&](double u, double v, double z) {
+    cloud.push_back(pcl::PointXYZ(0.55 + c * u - s * v, 0.02 + s * u + c * v, z));
+  };
+  for (double u = -0.05; u <= 0.05; u += step)
+    for (double v = -0.0425; v <= 0.0425; v += step) put(u, v, 0.81);
+  for (double z = 0.75; z <= 0.81; z += step / 4) {
+    for (double u = -0.05; u <= 0.05; u += step) put(u, -0.0425, z);
+    for (double v = -0.0425; v <= 0.0425; v += step) put(-0.05, v, z);
+  }
+  const auto clusters = segmentTabletop(cloud, ws, TabletopParams());
+  ASSERT_EQ(clusters.size(), 1u);
+  const TabletopCluster& box = clusters[0];
+  // The fingers close along the 8.5 cm faces' normal (v), within 3 deg.
+  EXPECT_GT(std::abs(box.minor_axis.dot(Eigen::Vector2d(-s, c))), std::cos(3 * M_PI / 180));
+  EXPECT_NEAR(box.width, 0.085, 0.006);
+  EXPECT_NEAR(box.length, 0.10, 0.006);
+  EXPECT_GT(box.fill, 0.9);
+  // A 4 cm foam ball against its seen end merges with it, and the outline (of the top band) is still the can's.
+  for (double a = 0; a < M_PI / 2; a += 0.05)
+    for (double b = 0; b < 2 * M_PI; b += 0.05)
+      put(-0.05 - 0.022 + 0.02 * std::cos(a) * std::cos(b), 0.02 * std::cos(a) * std::sin(b),
+          0.77 + 0.02 * std::sin(a));
+  const auto merged = segmentTabletop(cloud, ws, TabletopParams());
+  ASSERT_EQ(merged.size(), 1u);
+  EXPECT_GT(merged[0].points, box.points + 40);  // the ball is in the cluster
+  EXPECT_GT(std::abs(merged[0].minor_axis.dot(Eigen::Vector2d(-s, c))), std::cos(3 * M_PI / 180));
+  EXPECT_NEAR(merged[0].width, 0.085, 0.006);
+  EXPECT_NEAR(merged[0].length, 0.10, 0.006);
+  // A standing cylinder fills about pi/4 of its square.
+  pcl::PointCloud<pcl::PointXYZ> can = table();
+  for (double r = 0; r <= 0.0325; r += step)
+    for (double a = 0; a < 2 * M_PI; a += step / std::max(r, step))
+      can.push_back(pcl::PointXYZ(0.55 + r * std::cos(a), 0.02 + r * std::sin(a), 0.85));
+  const auto cylinders = segmentTabletop(can, ws, TabletopParams());
+  ASSERT_EQ(cylinders.size(), 1u);
+  EXPECT_NEAR(cylinders[0].width, 0.065, 0.006);
+  EXPECT_NEAR(cylinders[0].fill, M_PI / 4, 0.05);
+}
+
 TEST(Tabletop, SliversComeAfterTheWellSeenObjects) {
   Workspace ws;
   pcl::PointCloud<pcl::PointXYZ> cloud = table();
@@ -224,6 +269,9 @@ TEST(Tabletop, ParamsValidate) {
   EXPECT_FALSE(p.validate().empty());
   p = TabletopParams();
   p.min_points = 0;
+  EXPECT_FALSE(p.validate().empty());
+  p = TabletopParams();
+  p.top_band = 0.0;
   EXPECT_FALSE(p.validate().empty());
 }
 

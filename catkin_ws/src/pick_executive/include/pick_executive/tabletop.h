@@ -25,10 +25,14 @@ struct TabletopCluster {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d min = Eigen::Vector3d::Zero();  ///< axis-aligned bounds
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
-  Eigen::Vector2d minor_axis{0.0, 1.0};  ///< horizontal direction of least spread (unit): the fingers close along it
-  double width = 0.0;                    ///< m, extent along minor_axis
-  double length = 0.0;                   ///< m, extent across minor_axis (horizontal)
-  size_t points = 0;                     ///< after the voxel filter
+  /// The minimum-area rectangle, seen from above, around the points of the top band (TabletopParams::top_band): the
+  /// direction of its shorter side (unit; the fingers close along it), and its sides' lengths.
+  Eigen::Vector2d minor_axis{0.0, 1.0};
+  double width = 0.0;   ///< m, the rectangle's side along minor_axis
+  double length = 0.0;  ///< m, its side across minor_axis
+  /// Area of those points' convex hull over the rectangle's: 1 for a box seen whole, pi/4 for a standing cylinder.
+  double fill = 1.0;
+  size_t points = 0;  ///< after the voxel filter
 };
 
 /// Segmentation parameters (ours; the paper used fixed pregrasps).
@@ -44,6 +48,10 @@ struct TabletopParams {
   /// led the hand into the object hiding it (14 of 30 failed pickups in two runs); once the others are gone it is seen
   /// whole. The smallest paper object seen whole (a 5 x 15 cm eraser) holds about 300. 0: nearest first only.
   int well_seen_points = 60;
+  /// m: the outline (TabletopCluster::minor_axis, width, length, fill) is of the points this far below the cluster's
+  /// top, the part of the highest object a grasp from above meets first: of two merged objects, the one standing
+  /// out (a lying spam can 6 cm high against a 4 cm foam ball); above the 2-3 mm of the head stereo's noise.
+  double top_band = 0.015;
   /// Empty if usable, else what is wrong.
   std::string validate() const;
 };

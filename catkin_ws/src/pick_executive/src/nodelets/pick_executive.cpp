@@ -163,21 +163,26 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("auto_cluster_tolerance", tabletop_.tolerance, tabletop_.tolerance);
   pnh_.param("auto_min_points", tabletop_.min_points, tabletop_.min_points);
   pnh_.param("auto_well_seen_points", tabletop_.well_seen_points, tabletop_.well_seen_points);
+  pnh_.param("auto_top_band", tabletop_.top_band, tabletop_.top_band);
   pnh_.param("auto_grasp_depth", auto_depth_, auto_depth_);
   pnh_.param("auto_give_up", auto_give_up_, auto_give_up_);
   pnh_.param("auto_clearance", auto_clearance_, auto_clearance_);
   pnh_.param("auto_clearance_points", auto_clearance_points_, auto_clearance_points_);
   pnh_.param("auto_squeeze_elongation", auto_squeeze_elongation_, auto_squeeze_elongation_);
   pnh_.param("auto_squeeze_max_angle", auto_squeeze_max_angle_, auto_squeeze_max_angle_);
+  pnh_.param("auto_squeeze_fill", auto_squeeze_fill_, auto_squeeze_fill_);
+  pnh_.param("auto_squeeze_width_slack", auto_squeeze_width_slack_, auto_squeeze_width_slack_);
   const std::string tt_error = tabletop_.validate();
   if (!tt_error.empty() || half.size() != 2 || !(auto_depth_ >= 0) || auto_give_up_ < 1 ||
       !(auto_clearance_ >= 0 && auto_clearance_ < 0.1) || auto_clearance_points_ < 0 ||
-      !(auto_squeeze_elongation_ >= 1) || !(auto_squeeze_max_angle_ > 0 && auto_squeeze_max_angle_ < M_PI / 2)) {
+      !(auto_squeeze_elongation_ >= 1) || !(auto_squeeze_max_angle_ > 0 && auto_squeeze_max_angle_ < M_PI / 2) ||
+      !(auto_squeeze_fill_ > 0) || !(auto_squeeze_width_slack_ >= 0 && auto_squeeze_width_slack_ < 0.05)) {
     ROS_ERROR("pick_executive: %s; AUTO parameters back to their defaults",
               tt_error.empty() ? "~auto_region_half_size needs 2 values, ~auto_grasp_depth >= 0, ~auto_give_up >= 1, "
                                  "~auto_clearance in [0, 0.1) m, ~auto_clearance_points >= 0, "
                                  "~auto_squeeze_elongation >= 1 (inf: never bounded), "
-                                 "~auto_squeeze_max_angle in (0, pi/2) rad"
+                                 "~auto_squeeze_max_angle in (0, pi/2) rad, ~auto_squeeze_fill > 0 (above 1: "
+                                 "never), ~auto_squeeze_width_slack in [0, 0.05) m"
                                : tt_error.c_str());
     tabletop_ = TabletopParams();
     auto_depth_ = 0.03;
@@ -186,6 +191,8 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     auto_clearance_points_ = 5;
     auto_squeeze_elongation_ = 1.5;
     auto_squeeze_max_angle_ = M_PI / 6;
+    auto_squeeze_fill_ = 0.86;
+    auto_squeeze_width_slack_ = 0.015;
   }
   // AIMED_OBJECT targets.
   pnh_.param("target_margin", target_margin_, target_margin_);
@@ -411,6 +418,18 @@ PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const r
   auto latest = std::make_shared<sensor_msgs::PointCloud2ConstPtr>();
   auto arrival = std::make_shared<ros::WallTime>();
   auto guard = std::make_shared<std::mutex>();
+  // The gripper camera's frames (the left image of each raw pair, on `image`) stamped like its clouds, for the
+  // frame-to-grasp latency: when each arrived. In a shared manager this is one more pointer to messages the chain
+  // already takes.
+  auto frames = std::make_shared<std::deque<std::pair<ros::Time, ros::WallTime>>>();
+  ros::Subscriber frame_sub;
+  if (topic == "cloud") {
+    frame_sub = nh_.subscribe<sensor_msgs::Image>("image", 4, [frames, guard](const sensor_msgs::ImageConstPtr& msg) {
+      std::lock_guard<std::mutex> lock(*guard);
+      frames->emplace_back(msg->header.stamp, ros::WallTime::now());
+      if (frames->size() > 16) frames->pop_front();
+    });
+  }
   // Subscribed only while needed: with nothing listening the stereo chain renders and computes nothing.
   ros::Subscriber sub = nh_.subscribe<sensor_msgs::PointCloud2>(
       topic, 1, [latest, arrival, guard](const sensor_msgs::PointCloud2ConstPtr& msg) {
@@ -425,6 +444,10 @@ PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const r
       if (*latest && (*latest)->header.stamp > after) {
         *cloud = *latest;
         cloud_arrival_ = *arrival;
+        frame_arrival_ = ros::WallTime();
+        for (const auto& f : *frames) {
+          if (f.first == (*latest)->header.stamp) frame_arrival_ = f.second;
+        }
         return {};
       }
     }
@@ -717,14 +740,15 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
     auto_target_ = c.centroid;
     auto_cluster_ = c;
     have_auto_target_ = true;
-    // A cluster wider than the opening is not squeezed across as a whole (two objects merged, or one too wide):
-    // its narrow axis says nothing of the part a grasp can hold.
-    have_squeeze_axis_ = c.length >= auto_squeeze_elongation_ * c.width && c.width <= hand_model_.maxOpening();
+    // A cluster wider than the opening (beyond the head stereo's widening) is not squeezed across as a whole (two
+    // objects merged, or one too wide): its narrow axis says nothing of the part a grasp can hold.
+    have_squeeze_axis_ = (c.length >= auto_squeeze_elongation_ * c.width || c.fill >= auto_squeeze_fill_) &&
+                         c.width <= hand_model_.maxOpening() + auto_squeeze_width_slack_;
     squeeze_axis_ = clear.pose.linear().col(1);
     ROS_INFO(
         "pick_executive: AUTO: %zu objects on the table; aiming at (%.3f, %.3f, top %.3f), %zu points, %.3f m wide, "
-        "%.3f m long%s",
-        clusters.size(), c.centroid.x(), c.centroid.y(), c.max.z(), c.points, c.width, c.length,
+        "%.3f m long, %.0f %% filled%s",
+        clusters.size(), c.centroid.x(), c.centroid.y(), c.max.z(), c.points, c.width, c.length, 100.0 * c.fill,
         have_squeeze_axis_ ? ": squeezed across" : "");
     return {};
   }
@@ -996,14 +1020,26 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
     s = adjust(grasp_adjust::AdjustGraspGoal::LOCAL_SEARCH, chosen.pose, cloud, &chosen);
     endPhase(result);
     if (s.ok()) {
-      // The pipeline's part of the frame-to-grasp latency (issue target 50 ms with the stereo chain's own, which its
-      // benchmark measures): from the fresh cloud's arrival here to the local grasp in hand.
+      // The frame-to-grasp latency (issue target 50 ms): from the fresh cloud's arrival here to the local grasp in
+      // hand, and before it the stereo chain's part, from the arrival of the camera frame the cloud was made of.
       const ros::WallTime now = ros::WallTime::now();
       ROS_INFO(
           "pick_executive: cloud to local grasp %.1f ms (wall): %.1f before the goal, %.1f preparing, %.1f searching, "
           "%.1f to the result",
           (now - cloud_arrival_).toSec() * 1e3, (adjust_sent_ - cloud_arrival_).toSec() * 1e3, adjust_prepare_ * 1e3,
           (adjust_search_ - adjust_prepare_) * 1e3, ((now - adjust_sent_).toSec() - adjust_search_) * 1e3);
+      if (!frame_arrival_.isZero()) {
+        ROS_INFO(
+            "pick_executive: frame to local grasp %.1f ms (wall): %.1f frame to cloud (the stereo chain), %.1f "
+            "cloud to grasp",
+            (now - frame_arrival_).toSec() * 1e3, (cloud_arrival_ - frame_arrival_).toSec() * 1e3,
+            (now - cloud_arrival_).toSec() * 1e3);
+      } else {
+        ROS_WARN_THROTTLE(60.0,
+                          "pick_executive: no frame stamped like the cloud arrived on '%s': frame-to-grasp "
+                          "latency unknown",
+                          nh_.resolveName("image").c_str());
+      }
       break;
     }
     // The closer look may show the chosen grasp colliding, or the object elsewhere than the first look put it: a

@@ -20,6 +20,7 @@
 #include <reactive_tactile/PressureState.h>
 #include <reactive_tactile/ReactiveGraspAction.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
@@ -102,7 +103,8 @@ class PickExecutive {
   /// target_region_: @p target's bounds grown by ~target_margin.
   Status targetCluster(const TabletopCluster& target);
   /// Waits (wall time, cloud_timeout) for a cloud on @p topic stamped after @p after; subscribed only meanwhile.
-  /// The wall time the returned cloud arrived goes to cloud_arrival_.
+  /// The wall time the returned cloud arrived goes to cloud_arrival_; for the gripper's `cloud`, the arrival of its
+  /// camera frame (on `image`, the same stamp) to frame_arrival_.
   Status waitCloud(const std::string& topic, const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
   /// A pickup: goal checks, then attempt() from the goal's pregrasp and, after a physical miss, up to ~regrasps more
   /// from the missed grasp's pregrasp (phases appended to @p result).
@@ -175,6 +177,13 @@ class PickExecutive {
   /// AUTO: a cluster at least this many times longer than wide must be squeezed across its narrow side: the
   /// searches of its pickup keep Gy within ~auto_squeeze_max_angle of the AUTO pregrasp's (squeezeYawWindow) ...
   double auto_squeeze_elongation_ = 1.5;
+  /// ... and so must one that fills at least this much of its rectangle (TabletopCluster::fill), a box: across a
+  /// corner the pads meet two faces at 45 deg, beyond their friction cone, and push it away. Boxes seen by the head
+  /// filled 88-96 %, a standing cylinder fills pi/4 = 79 % ...
+  double auto_squeeze_fill_ = 0.86;
+  /// ... m by which the head cluster's narrow side may exceed the opening and still be squeezed: the head's stereo
+  /// widens an object by 3-9 mm a side (a lying 8.5 cm spam can measured 8.8-9.7 cm).
+  double auto_squeeze_width_slack_ = 0.015;
   /// ... rad; 30 deg, about the friction cone of the pads on the household objects (friction 0.6: atan 0.6 = 31 deg).
   double auto_squeeze_max_angle_ = M_PI / 6;
   bool have_squeeze_axis_ = false;  ///< this pickup's searches are bounded to squeeze along squeeze_axis_
@@ -239,6 +248,8 @@ class PickExecutive {
   geometry_msgs::PoseStamped last_pose_;  // palm pose of the last move or grasp result (empty frame: unknown)
   ros::Time baseline_after_;              // the last sense()'s move end: pad baseline samples come after it
   ros::WallTime cloud_arrival_;           // when waitCloud's last cloud arrived (for the cloud-to-grasp latency)
+  /// When the gripper camera's frame behind that cloud (same stamp, on `image`) arrived; zero if it was not seen.
+  ros::WallTime frame_arrival_;
   sensor_msgs::PointCloud2ConstPtr topic_cloud_;  // waitCloud's last cloud: a goal names it by stamp (zero-copy)
   bool share_clouds_ = true;   // adjust_grasp finds our clouds by stamp (false once it did not: another input topic)
   ros::WallTime adjust_sent_;  // when adjust() sent its last goal, and that goal's result's search and
