@@ -387,6 +387,14 @@ TEST_F(SimScenarios, MultiViewMapAvoidsTheCollisionOfTheHeadOnlyPlan) {
   search.has_table = true;
   search.table_height = ws.table_height;
   search.max_results = 1;
+  // As the executive plans on a box (its outline fills at least ~auto_squeeze_fill, 0.86, of its rectangle): the
+  // search keeps the fingers' closing direction within 30 deg of the pregrasp's, across the body's narrow side.
+  // Unbounded, a pregrasp 3 deg off the body's axis sent the global search to a grasp across its 8 cm width.
+  EXPECT_GE(clusters[0].fill, 0.86) << "the head sees the bottle's body as a box";
+  const auto window = pick_executive::squeezeYawWindow(intended, intended.linear().col(1), M_PI / 6);
+  search.limit_yaw = true;
+  search.min_yaw = window.first;
+  search.max_yaw = window.second;
   ASSERT_TRUE(sendAndWait(adjust, search, 60));
   const auto planned = adjust.getResult();
   ASSERT_EQ(planned->error_code, 0) << planned->error_message;
