@@ -86,6 +86,28 @@ BENCHMARK(BM_PrepareLocalWholeImage)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PrepareGlobalRectangle)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PrepareGlobalWholeImage)->Unit(benchmark::kMillisecond);
 
+/// The hand filter (removeHandPoints) on the whole 640 x 480 cloud, the camera at the gripper camera's mount
+/// (pr2_sim_bullet's URDF): the points inside the padded boxes and those seen through the boxes.
+void BM_RemoveHandPoints(benchmark::State& state) {
+  const Fixture& f = fixture();
+  Eigen::Isometry3f gripper_from_sensor = Eigen::Isometry3f::Identity();
+  gripper_from_sensor.translation() = Eigen::Vector3f(0.05f, 0.015f, 0.10f);
+  gripper_from_sensor.linear() =
+      (Eigen::AngleAxisf(-1.5708f, Eigen::Vector3f::UnitZ()) * Eigen::AngleAxisf(-2.1642f, Eigen::Vector3f::UnitX()))
+          .toRotationMatrix();
+  size_t removed = 0;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (auto _ : state) {
+    state.PauseTiming();
+    cloud = f.sensor;
+    state.ResumeTiming();
+    removed = removeHandPoints(cloud, f.model, gripper_from_sensor, 0.01f);
+  }
+  state.counters["points"] = static_cast<double>(f.sensor.size());
+  state.counters["removed"] = static_cast<double>(removed);
+}
+BENCHMARK(BM_RemoveHandPoints)->Unit(benchmark::kMillisecond);
+
 void runSearch(benchmark::State& state, SearchMode mode, const PreparedCloud::Ptr& cloud) {
   const Fixture& f = fixture();
   size_t evals = 0, results = 0, rebuilds = 0, cache = 0, revisits = 0;

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -20,6 +21,10 @@ Box Box::inflated(float margin) const {
   b.min.array() -= margin;
   b.max.array() += margin;
   return b;
+}
+
+bool Box::intersectsSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const {
+  return intersectsSegment(a, b, (b - a).cwiseInverse());
 }
 
 const char* boxName(BoxId id) {

@@ -284,12 +284,30 @@ size_t removeHandPoints(pcl::PointCloud<pcl::PointXYZ>& cloud, const GripperMode
   const std::array<Box, 3> hand{model.box(BoxId::kPalm).inflated(padding),
                                 model.box(BoxId::kLeftFinger).inflated(padding),
                                 model.box(BoxId::kRightFinger).inflated(padding)};
+  // Lines of sight through the hand: the camera cannot see past its own palm and fingers, so a point behind them is
+  // a false match. The open fingertips lie nearer than the disparity range reaches (8.6 cm), and their pixels match
+  // at wrong disparities. Measured at the basin's top pregrasp with the soup can 10 cm towards the robot: 864 such
+  // points in blobs 1-4 cm above the fingertips' level, over the can, and the global search found no grasp free of
+  // them (every trial at 10-14 cm that way). The boxes are not padded here: the model's are wider than the real
+  // hand already (the fingers by 1.5 cm outwards), and padding would also hide real surfaces around the silhouettes.
+  // A box holding the sensor would hide everything: it is left out.
+  const Eigen::Vector3f eye = gripper_from_sensor.translation();
+  std::array<Box, 3> occluders;
+  size_t n_occluders = 0;
+  for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger}) {
+    if (!model.box(id).contains(eye)) occluders[n_occluders++] = model.box(id);
+  }
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
   size_t removed = 0;
   for (pcl::PointXYZ& p : cloud) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
     const Eigen::Vector3f g = gripper_from_sensor * p.getVector3fMap();
-    if (hand[0].contains(g) || hand[1].contains(g) || hand[2].contains(g)) {
+    bool hidden = hand[0].contains(g) || hand[1].contains(g) || hand[2].contains(g);
+    if (!hidden && n_occluders > 0) {
+      const Eigen::Vector3f inv_d = (g - eye).cwiseInverse();
+      for (size_t k = 0; k < n_occluders && !hidden; ++k) hidden = occluders[k].intersectsSegment(eye, g, inv_d);
+    }
+    if (hidden) {
       p.x = p.y = p.z = kNaN;
       ++removed;
     }

@@ -222,9 +222,10 @@ TEST(Features, KernelCountsMatchTheModelsOwnBoxTestForSharedAndUnsharedFingerLim
 
 TEST(PreparedCloud, HandPointsAreRemovedAndTheRestKept) {
   const GripperModel model;
-  // Sensor 5 cm behind G, looking along Gx (the gripper camera's situation, simplified).
+  // Sensor 30 cm above the fingers' plane, over the pivot: no line of sight to these points crosses the hand (the
+  // next test has those). Only its position matters.
   Eigen::Isometry3f gripper_from_sensor = Eigen::Isometry3f::Identity();
-  gripper_from_sensor.translation() = Eigen::Vector3f(-0.05f, 0.f, 0.f);
+  gripper_from_sensor.translation() = Eigen::Vector3f(0.16f, 0.f, 0.3f);
   pcl::PointCloud<pcl::PointXYZ> cloud;
   auto addAtG = [&](float x, float y, float z) {  // a point given in G, stored in the sensor frame
     const Eigen::Vector3f s = gripper_from_sensor.inverse() * Eigen::Vector3f(x, y, z);
@@ -244,6 +245,49 @@ TEST(PreparedCloud, HandPointsAreRemovedAndTheRestKept) {
   EXPECT_TRUE(std::isfinite(cloud[4].x));
   EXPECT_EQ(cloud.size(), 6u) << "organised clouds keep their size";
   EXPECT_EQ(removeHandPoints(cloud, model, gripper_from_sensor, 0.f), 0u) << "already removed";
+}
+
+TEST(PreparedCloud, PointsSeenThroughTheHandAreRemoved) {
+  const GripperModel model;
+  // The gripper camera's mount (pr2_sim_bullet's URDF): 5 cm along Gx, 10 cm above the palm's centre plane, looking
+  // down past the palm's front edge. Only the position matters here.
+  Eigen::Isometry3f gripper_from_sensor = Eigen::Isometry3f::Identity();
+  gripper_from_sensor.translation() = Eigen::Vector3f(0.05f, 0.015f, 0.1f);
+  const Eigen::Vector3f eye = gripper_from_sensor.translation();
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  auto addAtG = [&](const Eigen::Vector3f& g) {
+    const Eigen::Vector3f s = gripper_from_sensor.inverse() * g;
+    cloud.push_back(pcl::PointXYZ(s.x(), s.y(), s.z()));
+  };
+  const Eigen::Vector3f left_tip(0.175f, 0.059f, 0.f), palm_front(0.13f, 0.f, 0.02f);
+  addAtG(eye + 2.f * (left_tip - eye));     // behind the left fingertip: a false match (the phantom case)
+  addAtG(eye + 1.5f * (palm_front - eye));  // behind the palm
+  // Kept: on the optical axis, seen between the fingertips; between the fingertips, over the palm's front edge;
+  // beside the left fingertip.
+  const std::array<Eigen::Vector3f, 3> in_view{Eigen::Vector3f(0.257f, 0.015f, -0.04f),
+                                               Eigen::Vector3f(0.18f, 0.f, 0.f), Eigen::Vector3f(0.20f, 0.09f, 0.f)};
+  for (const Eigen::Vector3f& g : in_view) addAtG(g);
+  for (const Eigen::Vector3f& g : in_view) {
+    for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger})
+      ASSERT_FALSE(model.box(id).intersectsSegment(eye, g)) << "the test's premise: in plain view";
+  }
+  EXPECT_EQ(removeHandPoints(cloud, model, gripper_from_sensor, 0.f), 2u);
+  EXPECT_FALSE(std::isfinite(cloud[0].x));
+  EXPECT_FALSE(std::isfinite(cloud[1].x));
+  EXPECT_TRUE(std::isfinite(cloud[2].x));
+  EXPECT_TRUE(std::isfinite(cloud[3].x));
+  EXPECT_TRUE(std::isfinite(cloud[4].x));
+
+  // A sensor inside a box (a wrong mount or model) does not blank its whole view: that box hides nothing.
+  gripper_from_sensor.translation() = Eigen::Vector3f(0.10f, 0.f, 0.f);  // in the palm box
+  cloud.clear();
+  addAtG(Eigen::Vector3f(0.16f, 0.f, 0.f));
+  addAtG(Eigen::Vector3f(0.30f, 0.f, 0.f));
+  addAtG(Eigen::Vector3f(0.30f, 0.12f, 0.f));  // behind the left finger from there
+  EXPECT_EQ(removeHandPoints(cloud, model, gripper_from_sensor, 0.f), 1u);
+  EXPECT_TRUE(std::isfinite(cloud[0].x));
+  EXPECT_TRUE(std::isfinite(cloud[1].x));
+  EXPECT_FALSE(std::isfinite(cloud[2].x));
 }
 
 TEST(PreparedCloud, IsolatedPointsAreDroppedWhenAsked) {

@@ -50,6 +50,21 @@ TEST(GripperModel, PosedQueryFindsPointsInWorld) {
   EXPECT_EQ(m.pointsInBox(pts, pose, BoxId::kPalm), std::vector<int>{2});
 }
 
+TEST(GripperModel, SegmentsMeetBoxesThroughAnyFaceAndNotWhenTheyStopShort) {
+  Box b;
+  b.min = Eigen::Vector3f(0.f, 0.f, 0.f);
+  b.max = Eigen::Vector3f(1.f, 1.f, 1.f);
+  EXPECT_TRUE(b.intersectsSegment({-1.f, 0.5f, 0.5f}, {2.f, 0.5f, 0.5f})) << "straight through";
+  EXPECT_TRUE(b.intersectsSegment({0.5f, 0.5f, 0.5f}, {3.f, 3.f, 3.f})) << "from inside";
+  EXPECT_TRUE(b.intersectsSegment({-1.f, -1.f, 0.5f}, {0.f, 0.f, 0.5f})) << "ending on an edge (closed box)";
+  EXPECT_TRUE(b.intersectsSegment({0.5f, 2.f, 0.5f}, {0.5f, -1.f, 0.5f})) << "parallel to two axes";
+  EXPECT_FALSE(b.intersectsSegment({-1.f, 0.5f, 0.5f}, {-0.1f, 0.5f, 0.5f})) << "stops short";
+  EXPECT_FALSE(b.intersectsSegment({-1.f, 1.5f, 0.5f}, {2.f, 1.5f, 0.5f})) << "passes beside, parallel";
+  EXPECT_FALSE(b.intersectsSegment({-1.f, 0.f, 0.5f}, {0.f, 2.5f, 0.5f})) << "misses a corner diagonally";
+  EXPECT_FALSE(b.intersectsSegment({2.f, 2.f, 2.f}, {2.f, 2.f, 2.f})) << "a point outside";
+  EXPECT_TRUE(b.intersectsSegment({0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.5f})) << "a point inside";
+}
+
 TEST(GripperModel, LoadsYamlAndOverridesBoxes) {
   const GripperModel m = GripperModel::fromYamlString("target: {min: [0.15, -0.01, -0.005], max: [0.17, 0.01, 0.005]}");
   EXPECT_FLOAT_EQ(m.box(BoxId::kTarget).min.x(), 0.15f);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,25 @@ struct Box {
   std::array<Eigen::Vector3f, 8> corners() const;
   /// Box grown by @p margin on every side.
   Box inflated(float margin) const;
+  /// True when the segment from @p a to @p b meets the box (closed, as contains(); slab method).
+  bool intersectsSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const;
+  /// The same with @p inv_d = (b - a).cwiseInverse() given, for callers testing one segment against several boxes
+  /// (the divisions are most of the test's cost).
+  bool intersectsSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& /*b*/, const Eigen::Vector3f& inv_d) const {
+    // The segment is a + t (b - a), t in [0, 1]; each axis's slab narrows the range of t inside the box. Branch-free
+    // and inline: the hand filter runs it for every point of a cloud against each box (measured: 4.5 ms for the
+    // benchmark's 307 k points, 5.6 ms with early exits out of line). Along an axis the segment does not move, inv_d
+    // is infinite and the slab gives (-inf, inf) when a lies within it, an empty range when outside; a on the slab's
+    // face gives 0 * inf = NaN, which std::max and std::min below pass over (their first argument wins a comparison
+    // with NaN): no constraint, as a closed box wants.
+    float t_in = 0.f, t_out = 1.f;
+    for (int i = 0; i < 3; ++i) {
+      const float t0 = (min[i] - a[i]) * inv_d[i], t1 = (max[i] - a[i]) * inv_d[i];
+      t_in = std::max(t_in, std::min(t0, t1));
+      t_out = std::min(t_out, std::max(t0, t1));
+    }
+    return t_in <= t_out;
+  }
 };
 
 /// The boxes of the model. kSpace lies between the fingers; kTarget is nested inside kSpace.

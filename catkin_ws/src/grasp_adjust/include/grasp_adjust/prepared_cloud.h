@@ -171,11 +171,14 @@ PreparedCloud::Ptr prepareCloud(const pcl::PointCloud<pcl::PointXYZ>& sensor_clo
 
 /**
  * @brief Sets to NaN the points of @p cloud (sensor frame) inside the hand's own palm and finger boxes grown by
- * @p padding, with the hand at @p gripper_from_sensor. Returns how many it removed.
+ * @p padding, and those whose line of sight from the sensor crosses one of those boxes (unpadded), with the hand at
+ * @p gripper_from_sensor. Returns how many it removed.
  *
  * The gripper camera sees its own open fingers (tens of thousands of points 18 cm above the table at the top
- * pregrasp); left in, every candidate near them counts them as collisions and an empty view looks cluttered. The
- * model's finger boxes are at full opening, as the hand is when it looks. NaN keeps an organised cloud organised.
+ * pregrasp); left in, every candidate near them counts them as collisions and an empty view looks cluttered. Nothing
+ * can be seen through the hand, so points behind it are false stereo matches (the fingertips lie nearer than the
+ * disparity range reaches). The model's finger boxes are at full opening, as the hand is when it looks. A box
+ * holding the sensor hides nothing. NaN keeps an organised cloud organised.
  */
 size_t removeHandPoints(pcl::PointCloud<pcl::PointXYZ>& cloud, const GripperModel& model,
                         const Eigen::Isometry3f& gripper_from_sensor, float padding);

@@ -1,8 +1,8 @@
 #include "pick_executive.h"
 
 #include <grasp_adjust/prepared_cloud.h>
+#include <pcl/common/transforms.h>
 #include <pcl_conversions/pcl_conversions.h>
-#include <tf2_sensor_msgs/tf2_sensor_msgs.h>
 
 #include <tf2_eigen/tf2_eigen.h>
 
@@ -762,25 +762,31 @@ PickExecutive::Status PickExecutive::headClusters(std::vector<TabletopCluster>* 
   sensor_msgs::PointCloud2ConstPtr msg;
   const Status s = waitCloud("head_cloud", ros::Time::now(), &msg);
   if (!s.ok()) return s;
-  sensor_msgs::PointCloud2 world;
+  Eigen::Isometry3f frame_from_sensor;
   try {
-    const auto t = tf_buffer_->lookupTransform(frame_, msg->header.frame_id, msg->header.stamp, ros::Duration(1.0));
-    tf2::doTransform(*msg, world, t);  // a copy: the message is shared
+    frame_from_sensor = tf2::transformToEigen(tf_buffer_->lookupTransform(frame_, msg->header.frame_id,
+                                                                          msg->header.stamp, ros::Duration(1.0)))
+                            .cast<float>();
   } catch (const tf2::TransformException& ex) {
     return {PickupResult::NOTHING_SEEN, std::string("head cloud: no transform to ") + frame_ + ": " + ex.what()};
   }
-  pcl::fromROSMsg(world, *cloud);
+  pcl::PointCloud<pcl::PointXYZ> sensor;  // a copy: the message is shared
+  pcl::fromROSMsg(*msg, sensor);
   // The hand is in the head's view: at carry height its fingertips hang 31 cm above the table, within the objects'
   // heights, and were taken for an object (a 2 cm wide cluster of 40-60 points, aimed at in vain). Its own points go
-  // before the segmentation (and before AUTO's check of the hand's way down).
+  // before the segmentation (and before AUTO's check of the hand's way down), in the camera's frame: the filter also
+  // drops the points behind the hand, seen from the cloud's origin.
   try {
-    const Eigen::Isometry3f hand_from_frame =
-        tf2::transformToEigen(tf_buffer_->lookupTransform(hand_frame_, frame_, msg->header.stamp, ros::Duration(1.0)))
+    const Eigen::Isometry3f hand_from_sensor =
+        tf2::transformToEigen(
+            tf_buffer_->lookupTransform(hand_frame_, msg->header.frame_id, msg->header.stamp, ros::Duration(1.0)))
             .cast<float>();
-    grasp_adjust::removeHandPoints(*cloud, hand_model_, hand_from_frame, static_cast<float>(hand_padding_));
+    grasp_adjust::removeHandPoints(sensor, hand_model_, hand_from_sensor, static_cast<float>(hand_padding_));
   } catch (const tf2::TransformException& ex) {
     ROS_WARN_THROTTLE(5.0, "pick_executive: hand not removed from the head cloud (%s)", ex.what());
   }
+  pcl::transformPointCloud(sensor, *cloud, frame_from_sensor);
+  cloud->header.frame_id = frame_;
   *clusters = segmentTabletop(*cloud, workspace_, tabletop_);
   return {};
 }
