@@ -168,9 +168,10 @@ TEST(CloudFusion, RangeWorkspaceResetClearAndSave) {
 
 TEST(CloudFusion, MapPointsLeavesOutTheHandAndNaNsAndMovesTheRest) {
   const GripperModel hand;
-  // The sensor 5 cm behind G along Gx; the map frame 1 m below the sensor.
+  // The sensor 30 cm above the fingers' plane, over the pivot (behind the palm it would see nothing: the filter drops
+  // what is seen through the hand); the map frame 1 m below the sensor.
   Eigen::Isometry3f hand_from_sensor = Eigen::Isometry3f::Identity();
-  hand_from_sensor.translation() = Eigen::Vector3f(-0.05f, 0.f, 0.f);
+  hand_from_sensor.translation() = Eigen::Vector3f(0.16f, 0.f, 0.3f);
   Eigen::Isometry3f map_from_sensor = Eigen::Isometry3f::Identity();
   map_from_sensor.translation() = Eigen::Vector3f(0.f, 0.f, 1.f);
   pcl::PointCloud<pcl::PointXYZ> cloud;
