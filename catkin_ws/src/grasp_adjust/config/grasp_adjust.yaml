@@ -35,8 +35,9 @@ max_cloud_age: 2.0
 tf_timeout: 0.2
 max_markers: 5
 # The hand's own palm and fingers (the model's boxes, grown by self_padding) are removed from the cloud: the gripper
-# camera sees its open fingers. So are points seen through those boxes (unpadded): false matches of the fingertips,
-# which lie nearer than the disparity range reaches. Empty self_frame disables the filter.
+# camera sees its open fingers. So are points seen through the palm and fingers as they really are (the model file's
+# sight boxes): false matches of the fingertips, which lie nearer than the disparity range reaches. Empty self_frame
+# disables the filter.
 self_frame: ""                # the launch files of the gripper-camera pipelines set r_gripper_palm_link
 self_padding: 0.01
 # Normals only on the image rectangle holding the search region's points (the same normals there as on the whole

@@ -24,7 +24,19 @@ Box Box::inflated(float margin) const {
 }
 
 bool Box::intersectsSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const {
-  return intersectsSegment(a, b, (b - a).cwiseInverse());
+  // The segment is a + t (b - a), t in [0, 1]; each axis's slab narrows the range of t inside the box. Along an axis
+  // the segment does not move, the inverse is infinite and the slab gives (-inf, inf) when a lies within it, an
+  // empty range when outside; a on the slab's face gives 0 * inf = NaN, which std::max and std::min below pass over
+  // (their first argument wins a comparison with NaN): no constraint, as a closed box wants. removeHandPoints runs
+  // the same arithmetic over blocks of points.
+  const Eigen::Vector3f inv_d = (b - a).cwiseInverse();
+  float t_in = 0.f, t_out = 1.f;
+  for (int i = 0; i < 3; ++i) {
+    const float t0 = (min[i] - a[i]) * inv_d[i], t1 = (max[i] - a[i]) * inv_d[i];
+    t_in = std::max(t_in, std::min(t0, t1));
+    t_out = std::min(t_out, std::max(t0, t1));
+  }
+  return t_in <= t_out;
 }
 
 const char* boxName(BoxId id) {
@@ -113,6 +125,23 @@ GripperModel GripperModel::fromYamlString(const std::string& text, const std::st
       }
       continue;
     }
+    if (key == "sight") {
+      if (!entry.second.IsMap())
+        throw ModelError(source + ": sight: expected a map of palm, left_finger, right_finger");
+      for (const auto& link : entry.second) {
+        const std::string name = link.first.as<std::string>();
+        int k = -1;
+        for (int i = 0; i < 3; ++i) {
+          if (name == boxName(static_cast<BoxId>(i))) k = i;
+        }
+        if (k < 0) throw ModelError(source + ": sight: unknown link '" + name + "' (palm, left_finger, right_finger)");
+        const std::string where = source + ": sight." + name;
+        model.sight_[k].min = readVector(link.second["min"], where + ".min");
+        model.sight_[k].max = readVector(link.second["max"], where + ".max");
+        model.has_sight_[k] = true;
+      }
+      continue;
+    }
     int id = -1;
     for (int i = 0; i < kNumBoxes; ++i) {
       if (key == boxName(static_cast<BoxId>(i))) id = i;
@@ -129,6 +158,12 @@ GripperModel GripperModel::fromYamlString(const std::string& text, const std::st
   return model;
 }
 
+const Box& GripperModel::sightBox(BoxId id) const {
+  const int k = static_cast<int>(id);
+  if (k < 0 || k > 2) throw std::invalid_argument("sightBox: only the palm and the fingers hide what lies behind them");
+  return has_sight_[k] ? sight_[k] : boxes_[k];
+}
+
 void GripperModel::setBox(BoxId id, const Box& box) {
   GripperModel copy = *this;
   copy.boxes_[static_cast<int>(id)] = box;
@@ -138,11 +173,19 @@ void GripperModel::setBox(BoxId id, const Box& box) {
 }
 
 std::string GripperModel::validate() const {
-  for (int i = 0; i < kNumBoxes; ++i) {
-    const Box& b = boxes_[i];
-    const std::string name = boxName(static_cast<BoxId>(i));
+  const auto problem = [](const Box& b, const std::string& name) -> std::string {
     if (!b.min.allFinite() || !b.max.allFinite()) return name + ": corners must be finite";
     if ((b.max.array() <= b.min.array()).any()) return name + ": max must exceed min on every axis";
+    return {};
+  };
+  for (int i = 0; i < kNumBoxes; ++i) {
+    const std::string p = problem(boxes_[i], boxName(static_cast<BoxId>(i)));
+    if (!p.empty()) return p;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const std::string p =
+        has_sight_[i] ? problem(sight_[i], std::string("sight.") + boxName(static_cast<BoxId>(i))) : "";
+    if (!p.empty()) return p;
   }
   const Box& space = box(BoxId::kSpace);
   const Box& target = box(BoxId::kTarget);

@@ -288,28 +288,65 @@ size_t removeHandPoints(pcl::PointCloud<pcl::PointXYZ>& cloud, const GripperMode
   // a false match. The open fingertips lie nearer than the disparity range reaches (8.6 cm), and their pixels match
   // at wrong disparities. Measured at the basin's top pregrasp with the soup can 10 cm towards the robot: 864 such
   // points in blobs 1-4 cm above the fingertips' level, over the can, and the global search found no grasp free of
-  // them (every trial at 10-14 cm that way). The boxes are not padded here: the model's are wider than the real
-  // hand already (the fingers by 1.5 cm outwards), and padding would also hide real surfaces around the silhouettes.
-  // A box holding the sensor would hide everything: it is left out.
+  // them (every trial at 10-14 cm that way). What hides them is the links' true extent (GripperModel::sightBox),
+  // unpadded: the collision boxes are wider than the real hand (the palm by 3 cm on each side, the fingers by up to
+  // 1.8 cm), and the surfaces the camera sees beside the real links are real. A box holding the sensor would hide
+  // everything: it is left out.
   const Eigen::Vector3f eye = gripper_from_sensor.translation();
+  // Per occluding box, its corners relative to the eye: the slab test's (min - a) and (max - a).
   std::array<Box, 3> occluders;
   size_t n_occluders = 0;
   for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger}) {
-    if (!model.box(id).contains(eye)) occluders[n_occluders++] = model.box(id);
+    const Box& b = model.sightBox(id);
+    if (!b.contains(eye)) occluders[n_occluders++] = Box{b.min - eye, b.max - eye};
   }
+  // Blocks of points in structure-of-arrays form, each test a branch-free loop over the block, so that the compiler
+  // vectorises them (SSE: four points per instruction). The arithmetic is Box::contains' and Box::intersectsSegment's,
+  // so the points removed are the same (gtest PreparedCloud.HandFilterMatchesThePerPointTests). Measured on the
+  // benchmark's 307 k points: 1.74 ms; a loop over points calling those two took 4.39 ms.
+  constexpr size_t kBlock = 256;
+  constexpr float kMax = std::numeric_limits<float>::max();
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  const Eigen::Matrix3f r = gripper_from_sensor.linear();
+  const Eigen::Vector3f t = gripper_from_sensor.translation();
+  std::array<float, kBlock> gx, gy, gz, ix, iy, iz;
+  std::array<int32_t, kBlock> finite, hidden;
   size_t removed = 0;
-  for (pcl::PointXYZ& p : cloud) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    const Eigen::Vector3f g = gripper_from_sensor * p.getVector3fMap();
-    bool hidden = hand[0].contains(g) || hand[1].contains(g) || hand[2].contains(g);
-    if (!hidden && n_occluders > 0) {
-      const Eigen::Vector3f inv_d = (g - eye).cwiseInverse();
-      for (size_t k = 0; k < n_occluders && !hidden; ++k) hidden = occluders[k].intersectsSegment(eye, g, inv_d);
+  for (size_t begin = 0; begin < cloud.size(); begin += kBlock) {
+    const size_t n = std::min(kBlock, cloud.size() - begin);
+    pcl::PointXYZ* const pts = &cloud[begin];
+    for (size_t i = 0; i < n; ++i) {
+      const float x = pts[i].x, y = pts[i].y, z = pts[i].z;
+      finite[i] = (std::abs(x) <= kMax) & (std::abs(y) <= kMax) & (std::abs(z) <= kMax);
+      gx[i] = r(0, 0) * x + r(0, 1) * y + r(0, 2) * z + t.x();
+      gy[i] = r(1, 0) * x + r(1, 1) * y + r(1, 2) * z + t.y();
+      gz[i] = r(2, 0) * x + r(2, 1) * y + r(2, 2) * z + t.z();
+      ix[i] = 1.f / (gx[i] - eye.x());
+      iy[i] = 1.f / (gy[i] - eye.y());
+      iz[i] = 1.f / (gz[i] - eye.z());
+      hidden[i] = 0;
     }
-    if (hidden) {
-      p.x = p.y = p.z = kNaN;
-      ++removed;
+    for (const Box& b : hand) {
+      for (size_t i = 0; i < n; ++i) {
+        hidden[i] |= (gx[i] >= b.min.x()) & (gx[i] <= b.max.x()) & (gy[i] >= b.min.y()) & (gy[i] <= b.max.y()) &
+                     (gz[i] >= b.min.z()) & (gz[i] <= b.max.z());
+      }
+    }
+    for (size_t k = 0; k < n_occluders; ++k) {
+      const Eigen::Vector3f lo = occluders[k].min, hi = occluders[k].max;
+      for (size_t i = 0; i < n; ++i) {
+        const float x0 = lo.x() * ix[i], x1 = hi.x() * ix[i], y0 = lo.y() * iy[i], y1 = hi.y() * iy[i];
+        const float z0 = lo.z() * iz[i], z1 = hi.z() * iz[i];
+        const float t_in = std::max(std::max(std::max(0.f, std::min(x0, x1)), std::min(y0, y1)), std::min(z0, z1));
+        const float t_out = std::min(std::min(std::min(1.f, std::max(x0, x1)), std::max(y0, y1)), std::max(z0, z1));
+        hidden[i] |= t_in <= t_out;
+      }
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (finite[i] & hidden[i]) {
+        pts[i].x = pts[i].y = pts[i].z = kNaN;
+        ++removed;
+      }
     }
   }
   return removed;

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
+#include <vector>
 
 using namespace grasp_adjust;
 
@@ -278,6 +280,22 @@ TEST(PreparedCloud, PointsSeenThroughTheHandAreRemoved) {
   EXPECT_TRUE(std::isfinite(cloud[3].x));
   EXPECT_TRUE(std::isfinite(cloud[4].x));
 
+  // What hides is the links' true extent (sightBox), not the larger collision boxes: a point seen just outside the
+  // real left finger but behind its collision box is kept with the package's sight boxes.
+  {
+    const GripperModel sighted = GripperModel::fromYamlString(
+        "sight: {left_finger: {min: [0.130, 0.045, -0.0115], max: [0.186, 0.060, 0.0115]}}");
+    const Eigen::Vector3f beside(0.175f, 0.068f, 0.f);  // in the collision box's outer 1.5 cm, beside the real finger
+    ASSERT_TRUE(model.box(BoxId::kLeftFinger).contains(beside));
+    ASSERT_FALSE(sighted.sightBox(BoxId::kLeftFinger).contains(beside));
+    pcl::PointCloud<pcl::PointXYZ> behind;
+    const Eigen::Vector3f s = gripper_from_sensor.inverse() * (eye + 1.5f * (beside - eye));
+    behind.push_back(pcl::PointXYZ(s.x(), s.y(), s.z()));
+    pcl::PointCloud<pcl::PointXYZ> copy = behind;
+    EXPECT_EQ(removeHandPoints(copy, model, gripper_from_sensor, 0.f), 1u) << "behind the collision box";
+    EXPECT_EQ(removeHandPoints(behind, sighted, gripper_from_sensor, 0.f), 0u) << "beside the real finger";
+  }
+
   // A sensor inside a box (a wrong mount or model) does not blank its whole view: that box hides nothing.
   gripper_from_sensor.translation() = Eigen::Vector3f(0.10f, 0.f, 0.f);  // in the palm box
   cloud.clear();
@@ -288,6 +306,66 @@ TEST(PreparedCloud, PointsSeenThroughTheHandAreRemoved) {
   EXPECT_TRUE(std::isfinite(cloud[0].x));
   EXPECT_TRUE(std::isfinite(cloud[1].x));
   EXPECT_FALSE(std::isfinite(cloud[2].x));
+}
+
+TEST(PreparedCloud, HandFilterMatchesThePerPointTests) {
+  // removeHandPoints works on blocks of points for speed; it must remove exactly the points that Box::contains
+  // (padded collision boxes) and Box::intersectsSegment (sight boxes, from the sensor) say, block remainders and
+  // non-finite points included. Random points around the hand, seen from the gripper camera's mount and from inside the
+  // palm; sight boxes narrower than the collision boxes (the package's), so the two tests see different boxes.
+  const GripperModel model = GripperModel::fromYamlString(
+      "sight: {palm: {min: [0.040, -0.045, -0.026], max: [0.138, 0.045, 0.026]},"
+      " left_finger: {min: [0.130, 0.045, -0.0115], max: [0.186, 0.060, 0.0115]},"
+      " right_finger: {min: [0.130, -0.060, -0.0115], max: [0.186, -0.045, 0.0115]}}");
+  const float padding = 0.01f;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> ux(-0.05f, 0.45f), uy(-0.15f, 0.15f), uz(-0.15f, 0.25f);
+  std::uniform_int_distribution<int> pick(0, 99);
+  for (const Eigen::Vector3f& eye : {Eigen::Vector3f(0.05f, 0.015f, 0.1f), Eigen::Vector3f(0.10f, 0.f, 0.f)}) {
+    Eigen::Isometry3f gripper_from_sensor = Eigen::Isometry3f::Identity();
+    gripper_from_sensor.translation() = eye;
+    gripper_from_sensor.linear() =
+        (Eigen::AngleAxisf(-1.5708f, Eigen::Vector3f::UnitZ()) * Eigen::AngleAxisf(-2.1642f, Eigen::Vector3f::UnitX()))
+            .toRotationMatrix();
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    std::vector<bool> expected;
+    size_t inside = 0, behind = 0, kept = 0;
+    for (int i = 0; i < 5000; ++i) {  // not a multiple of the block size (256)
+      const int kind = pick(rng);
+      if (kind < 3) {  // NaN or infinite: never counted
+        const float bad = kind == 0 ? std::nanf("") : std::numeric_limits<float>::infinity();
+        cloud.push_back(pcl::PointXYZ(bad, 0.1f, 0.2f));
+        expected.push_back(false);
+        continue;
+      }
+      const Eigen::Vector3f g(ux(rng), uy(rng), uz(rng));
+      bool in = false, hidden = false;
+      for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger}) {
+        in = in || model.box(id).inflated(padding).contains(g);
+        const Box& sight = model.sightBox(id);
+        hidden = hidden || (!sight.contains(eye) && sight.intersectsSegment(eye, g));
+      }
+      inside += in;
+      behind += !in && hidden;
+      kept += !in && !hidden;
+      const Eigen::Vector3f p = gripper_from_sensor.inverse() * g;
+      cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+      expected.push_back(in || hidden);
+    }
+    ASSERT_GT(inside, 50u) << "the test's premise: every kind of point is common";
+    ASSERT_GT(behind, 50u);
+    ASSERT_GT(kept, 50u);
+    const pcl::PointCloud<pcl::PointXYZ> before = cloud;
+    EXPECT_EQ(removeHandPoints(cloud, model, gripper_from_sensor, padding), inside + behind);
+    size_t mismatches = 0;
+    for (size_t i = 0; i < cloud.size(); ++i) {
+      const bool removed = std::isfinite(before[i].x) && !std::isfinite(cloud[i].x);
+      const bool unchanged = before[i].getVector3fMap() == cloud[i].getVector3fMap() ||
+                             (!std::isfinite(before[i].x) && !std::isfinite(cloud[i].x));
+      if (removed != expected[i] || (!removed && !unchanged)) ++mismatches;
+    }
+    EXPECT_EQ(mismatches, 0u) << "eye at " << eye.transpose();
+  }
 }
 
 TEST(PreparedCloud, IsolatedPointsAreDroppedWhenAsked) {

@@ -76,6 +76,26 @@ TEST(GripperModel, LoadsYamlAndOverridesBoxes) {
   }
 }
 
+TEST(GripperModel, SightBoxesComeFromTheFileOrAreTheCollisionBoxes) {
+  const GripperModel d;
+  for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger}) {
+    EXPECT_EQ(d.sightBox(id).min, d.box(id).min) << boxName(id);
+    EXPECT_EQ(d.sightBox(id).max, d.box(id).max) << boxName(id);
+  }
+  EXPECT_THROW(d.sightBox(BoxId::kSpace), std::invalid_argument);
+  const GripperModel m = GripperModel::fromYamlString(
+      "palm: {min: [0.03, -0.08, -0.03], max: [0.14, 0.08, 0.03]}\n"
+      "sight: {palm: {min: [0.04, -0.045, -0.026], max: [0.138, 0.045, 0.026]}}");
+  EXPECT_FLOAT_EQ(m.sightBox(BoxId::kPalm).max.y(), 0.045f);
+  EXPECT_FLOAT_EQ(m.box(BoxId::kPalm).max.y(), 0.08f) << "the collision box is its own";
+  EXPECT_EQ(m.sightBox(BoxId::kLeftFinger).max, m.box(BoxId::kLeftFinger).max) << "not given: the collision box";
+  // The package's file: the URDF's links, inside the collision boxes.
+  const GripperModel f = GripperModel::fromYamlFile(std::string(TEST_DATA_DIR) + "/../../config/gripper_model.yaml");
+  for (BoxId id : {BoxId::kPalm, BoxId::kLeftFinger, BoxId::kRightFinger}) {
+    EXPECT_LT(f.sightBox(id).size().y(), f.box(id).size().y()) << boxName(id);
+  }
+}
+
 TEST(GripperModel, RejectsBadFilesWithTheField) {
   auto message = [](const std::string& text) {
     try {
@@ -93,6 +113,12 @@ TEST(GripperModel, RejectsBadFilesWithTheField) {
             std::string::npos);
   EXPECT_NE(message("palm: [").find("malformed YAML"), std::string::npos);
   EXPECT_NE(message("max_opening: -1").find("max_opening"), std::string::npos);
+  EXPECT_NE(message("sight: {space: {min: [0, 0, 0], max: [1, 1, 1]}}").find("sight: unknown link 'space'"),
+            std::string::npos);
+  EXPECT_NE(message("sight: {palm: {min: [1, 0, 0], max: [0, 1, 1]}}").find("sight.palm: max must exceed min"),
+            std::string::npos);
+  EXPECT_NE(message("sight: {palm: {min: [0, 0], max: [1, 1, 1]}}").find("sight.palm.min"), std::string::npos);
+  EXPECT_NE(message("sight: [1, 2]").find("sight: expected a map"), std::string::npos);
   EXPECT_THROW(GripperModel::fromYamlFile("/nonexistent/model.yaml"), ModelError);
   GripperModel m;
   Box inverted;

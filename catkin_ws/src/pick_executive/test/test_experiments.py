@@ -342,6 +342,13 @@ class ClutterSummaryTest(unittest.TestCase):
         self.assertEqual(ex.count_successes([{"success": True}, {"success": False},
                                              {"success": False, "error_name": "SCENE_INVALID"}]), (1, 2))
 
+    def test_teabox_target(self):
+        self.assertTrue(ex.teabox_target_met(10, 10))
+        self.assertFalse(ex.teabox_target_met(9, 10))  # the paper's set: all of them
+        self.assertTrue(ex.teabox_target_met(98, 100))  # the randomised run: at least 98 %
+        self.assertFalse(ex.teabox_target_met(97, 100))
+        self.assertFalse(ex.teabox_target_met(0, 0))
+
 
 class TextTest(unittest.TestCase):
     def test_markdown_table(self):
@@ -436,6 +443,19 @@ class RunnerOptionsTest(unittest.TestCase):
         for bad in ("friction_anchors=false", ":=1", "scene:=x.yaml", "real_time_factor:=2"):
             with self.assertRaises(SystemExit, msg=bad):
                 parser.parse_args(["clutter", "--scenes", "d", "--launch-arg", bad])
+
+    def test_clutter_table_with_an_invalid_scene(self):
+        # A scene that cannot load (here: its object files missing) has no summary; the report still needs a row of
+        # the table's width for it (the 2026-12-18 and 12-22 rtf 1 runs lost their reports to a row one cell short).
+        summary = ex.clutter_scene_summary(truth(a="ON_TABLE"), truth(a="IN_BIN"), [attempt(True)], "CLEARED")
+        ok = dict(scene="a.yaml", pregrasp="head", summary=summary, stop="CLEARED", stop_message="", wall_time=10.0)
+        bad = dict(scene="b.yaml", pregrasp="head", summary=None, stop="SCENE_INVALID",
+                   stop_message="objects[0] (mug).file: cannot open the file", wall_time=0.5)
+        table, tot = self.runner.clutter_table([ok, bad])
+        lines = [line for line in table.splitlines() if line.startswith("|")]
+        self.assertEqual(len({line.count("|") for line in lines}), 1, table)
+        self.assertIn("SCENE_INVALID", table)
+        self.assertEqual((tot["scenes"], tot["present"], tot["removed"]), (1, 1, 1))
 
 
 if __name__ == "__main__":

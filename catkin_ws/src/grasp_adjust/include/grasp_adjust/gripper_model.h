@@ -32,23 +32,6 @@ struct Box {
   Box inflated(float margin) const;
   /// True when the segment from @p a to @p b meets the box (closed, as contains(); slab method).
   bool intersectsSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b) const;
-  /// The same with @p inv_d = (b - a).cwiseInverse() given, for callers testing one segment against several boxes
-  /// (the divisions are most of the test's cost).
-  bool intersectsSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& /*b*/, const Eigen::Vector3f& inv_d) const {
-    // The segment is a + t (b - a), t in [0, 1]; each axis's slab narrows the range of t inside the box. Branch-free
-    // and inline: the hand filter runs it for every point of a cloud against each box (measured: 4.5 ms for the
-    // benchmark's 307 k points, 5.6 ms with early exits out of line). Along an axis the segment does not move, inv_d
-    // is infinite and the slab gives (-inf, inf) when a lies within it, an empty range when outside; a on the slab's
-    // face gives 0 * inf = NaN, which std::max and std::min below pass over (their first argument wins a comparison
-    // with NaN): no constraint, as a closed box wants.
-    float t_in = 0.f, t_out = 1.f;
-    for (int i = 0; i < 3; ++i) {
-      const float t0 = (min[i] - a[i]) * inv_d[i], t1 = (max[i] - a[i]) * inv_d[i];
-      t_in = std::max(t_in, std::min(t0, t1));
-      t_out = std::min(t_out, std::max(t0, t1));
-    }
-    return t_in <= t_out;
-  }
 };
 
 /// The boxes of the model. kSpace lies between the fingers; kTarget is nested inside kSpace.
@@ -75,7 +58,8 @@ class GripperModel {
   GripperModel();
 
   /// Loads a model from YAML: a map of box name -> {min: [x, y, z], max: [x, y, z]}, plus optional
-  /// max_opening. Missing boxes keep their defaults. Throws ModelError naming the file and field.
+  /// max_opening and sight (a map of palm, left_finger, right_finger -> {min, max}: see sightBox()). Missing boxes
+  /// keep their defaults. Throws ModelError naming the file and field.
   static GripperModel fromYamlFile(const std::string& path);
   /// As fromYamlFile, from text; @p source names it in error messages.
   static GripperModel fromYamlString(const std::string& text, const std::string& source = "<string>");
@@ -84,6 +68,13 @@ class GripperModel {
   /// Replaces one box; throws ModelError if the result does not validate().
   void setBox(BoxId id, const Box& box);
   const std::array<Box, kNumBoxes>& boxes() const { return boxes_; }
+  /**
+   * @brief The palm or a finger (@p id kPalm, kLeftFinger or kRightFinger) as the camera sees it: what hides the
+   * points behind it (removeHandPoints). The collision boxes are larger than the real links (a margin for the
+   * search), and real surfaces seen beside a link would be lost behind its collision box; a model file gives the
+   * links' true extent under `sight`. Without it, the collision box.
+   */
+  const Box& sightBox(BoxId id) const;
 
   /// Empty if the model is consistent, otherwise what is wrong (non-finite or inverted box, target outside space).
   std::string validate() const;
@@ -106,6 +97,9 @@ class GripperModel {
  private:
   std::array<Box, kNumBoxes> boxes_;
   double max_opening_ = 0.09;
+  /// sightBox()'s boxes for palm, left and right finger (BoxId order), where a model file gave them.
+  std::array<Box, 3> sight_;
+  std::array<bool, 3> has_sight_{};
 };
 
 }  // namespace grasp_adjust

@@ -171,8 +171,8 @@ PreparedCloud::Ptr prepareCloud(const pcl::PointCloud<pcl::PointXYZ>& sensor_clo
 
 /**
  * @brief Sets to NaN the points of @p cloud (sensor frame) inside the hand's own palm and finger boxes grown by
- * @p padding, and those whose line of sight from the sensor crosses one of those boxes (unpadded), with the hand at
- * @p gripper_from_sensor. Returns how many it removed.
+ * @p padding, and those whose line of sight from the sensor crosses the palm or a finger (GripperModel::sightBox,
+ * unpadded), with the hand at @p gripper_from_sensor. Returns how many it removed.
  *
  * The gripper camera sees its own open fingers (tens of thousands of points 18 cm above the table at the top
  * pregrasp); left in, every candidate near them counts them as collisions and an empty view looks cluttered. Nothing

@@ -586,6 +586,14 @@ def count_successes(trials, key="success"):
     return sum(1 for t in ran if t.get(key)), len(ran)
 
 
+def teabox_target_met(successes, trials):
+    """The issue's tea box target for one set: all of the paper's 10 trials (10/10), at least 98 % of a larger
+    randomised run."""
+    if trials <= 0:
+        return False
+    return successes == trials if trials <= 10 else successes >= 0.98 * trials
+
+
 # ----------------------------------------------------------------------------------------------------------------------
 # Text: tables, numbers, progress, machine
 # ----------------------------------------------------------------------------------------------------------------------
