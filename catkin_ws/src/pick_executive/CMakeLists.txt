@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS actionlib actionlib_msgs geometry_msgs grasp_adjust message_generation nodelet
-  pcl_conversions pluginlib reactive_tactile roscpp sensor_msgs tf2_eigen tf2_ros tf2_sensor_msgs)
+  pcl_conversions pluginlib reactive_tactile roscpp sensor_msgs stereo_msgs tf2_eigen tf2_ros tf2_sensor_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters search segmentation)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
@@ -22,7 +22,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES pick_executive_core
   CATKIN_DEPENDS actionlib actionlib_msgs geometry_msgs grasp_adjust message_runtime nodelet pcl_conversions
-    reactive_tactile roscpp sensor_msgs tf2_eigen tf2_ros tf2_sensor_msgs
+    reactive_tactile roscpp sensor_msgs stereo_msgs tf2_eigen tf2_ros tf2_sensor_msgs
   DEPENDS EIGEN3 OpenCV PCL)
 
 include_directories(include)

@@ -26,6 +26,7 @@
   <depend>reactive_tactile</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <depend>stereo_msgs</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_sensor_msgs</depend>

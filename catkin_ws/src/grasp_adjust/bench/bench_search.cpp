@@ -108,12 +108,13 @@ void BM_RemoveHandPoints(benchmark::State& state) {
 }
 BENCHMARK(BM_RemoveHandPoints)->Unit(benchmark::kMillisecond);
 
-void runSearch(benchmark::State& state, SearchMode mode, const PreparedCloud::Ptr& cloud) {
+void runSearch(benchmark::State& state, SearchMode mode, const PreparedCloud::Ptr& cloud,
+               const SearchParams& params = SearchParams()) {
   const Fixture& f = fixture();
   size_t evals = 0, results = 0, rebuilds = 0, cache = 0, revisits = 0;
   for (auto _ : state) {
     GraspEvaluator ev(f.model, cloud, f.frame, EvaluationParams());
-    const SearchOutcome out = search(ev, mode, SearchParams());
+    const SearchOutcome out = search(ev, mode, params);
     evals = out.evaluations;
     revisits = out.revisits;
     results = out.results.size();
@@ -133,6 +134,25 @@ BENCHMARK(BM_LocalSearch)->Unit(benchmark::kMillisecond);
 
 void BM_GlobalSearch(benchmark::State& state) { runSearch(state, SearchMode::kGlobal, fixture().global_cloud); }
 BENCHMARK(BM_GlobalSearch)->Unit(benchmark::kMillisecond);
+
+/// The paper's search, without our face starts, every-start-yaw deep set, slide into the target box and approach
+/// turn bound: what they cost.
+SearchParams paperSearch() {
+  SearchParams p;
+  p.face_yaws = 0;
+  p.deep_every_start_yaw = false;
+  p.advance_into_target = false;
+  p.max_approach_turn = M_PI;
+  return p;
+}
+void BM_LocalSearchPaper(benchmark::State& state) {
+  runSearch(state, SearchMode::kLocal, fixture().local_cloud, paperSearch());
+}
+BENCHMARK(BM_LocalSearchPaper)->Unit(benchmark::kMillisecond);
+void BM_GlobalSearchPaper(benchmark::State& state) {
+  runSearch(state, SearchMode::kGlobal, fixture().global_cloud, paperSearch());
+}
+BENCHMARK(BM_GlobalSearchPaper)->Unit(benchmark::kMillisecond);
 
 /// Evaluations per second of both evaluators on the poses of a local descent.
 void printSpeedup() {

@@ -12,6 +12,10 @@ grid_size: 5
 grid_cell: 0.03
 coarse_steps: 2
 deep_candidates: 5
+# Ours: the deep descent takes the best coarse result of every start yaw (0, +-45 deg) first, then the rest by cost,
+# never two the coarse pass brought onto one pose; the p best by cost can all be one start yaw's (the upright tea box
+# turned -16 deg: the five +45 deg starts ended on its corner, the -45 deg ones reach its face). false: the paper's.
+deep_every_start_yaw: true
 max_deep_steps: 25
 translation_step: 0.002
 rotation_step: 0.05
@@ -28,6 +32,22 @@ recentre_max_shift: 0.2   # m: no re-centring farther (another pregrasp's object
 # max_advance m) to the first pose that touches the cloud; the paper's grid lies across the approach only.
 max_advance: 0.05
 advance_step: 0.01
+# Ours: ... and on until its target box holds a point, short of a collision (a start whose fingertips only reach a
+# face lost its rank to turned starts with a corner in the target box).
+advance_into_target: true
+# Ours: up to face_yaws more start yaws, squared with the walls (near-horizontal normals, modulo 90 deg) the cloud
+# shows within face_radius m of the pivot; the paper's starts lie 45 deg apart, and from 15-30 deg off a box's walls
+# the descent ends on a corner as often as on a face. 0: the paper's start yaws only.
+face_yaws: 2
+face_radius: 0.1
+# Ours: with a target region (the action's has_target_region), a grasp is viable only if at most this fraction of the
+# points between its fingers lie outside the region: an object just before the aimed one (the tea box's soup can)
+# was squeezed with the grasp point inside. 1: only the grasp point is bounded.
+max_outside_region: 0.25
+# Ours: rad (50 deg), the most a grasp's approach may turn from the intended one (the camera's view): a side grasp
+# turned further approaches across the depth the camera did not see (the tea box with the soup can: every grasp
+# turned 53-101 deg failed). Top grasps turn no approach. 3.1416: unbounded, the paper's search.
+max_approach_turn: 0.8727
 # Cloud: 3 mm voxels, 5 mm table margin, clouds older than 2 s are stale.
 voxel_size: 0.003
 table_margin: 0.005

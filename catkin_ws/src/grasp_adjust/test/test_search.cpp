@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 #include <utility>
@@ -65,6 +66,28 @@ TEST(Search, StartPosesFollowThePaper) {
   const PoseFrame side(sideGrasp({0, 0, 0.05}, 0), kPivotG);
   for (const auto& s : startPoses(SearchMode::kGlobal, side, p)) EXPECT_NEAR(s.translation.x(), 0.0, 1e-12);
   EXPECT_EQ(startPoses(SearchMode::kSinglePose, side, p).size(), 1u);
+  // Face yaws add a start yaw each, unless one is (nearly) a start yaw already.
+  PoseOffset face;
+  face.yaw = 0.3;
+  face.translation = Eigen::Vector3d(0, 0.01, 0);
+  PoseOffset near_zero;
+  near_zero.yaw = p.duplicate_yaw / 2;
+  PoseOffset at_offset;
+  at_offset.yaw = -M_PI / 4;
+  const auto more = startPoses(SearchMode::kGlobal, side, p, {face, near_zero, at_offset});
+  EXPECT_EQ(more.size(), 100u);
+  size_t faced = 0;
+  for (const PoseOffset& s : more) {
+    if (s.yaw != 0.3) continue;
+    ++faced;
+    EXPECT_LE(std::abs(s.translation.y() - 0.01), 0.06 + 1e-12);  // the grid around the face start's centre
+  }
+  EXPECT_EQ(faced, 25u);
+  const auto local = startPoses(SearchMode::kLocal, side, p, {face});
+  ASSERT_EQ(local.size(), 4u);
+  EXPECT_EQ(local.back().yaw, 0.3);
+  EXPECT_TRUE(local.back().translation.isZero());  // a local search stays at the intended pose
+  EXPECT_EQ(startPoses(SearchMode::kSinglePose, side, p, {face}).size(), 1u);
   EXPECT_TRUE(validate(p).empty());
   SearchParams bad = p;
   bad.translation_step = 0;
@@ -157,6 +180,207 @@ TEST(Search, LocalSearchAlignsSideGraspToBoxRotated30Degrees) {
   EXPECT_LT(yawError(heading, box_yaw), 3.0 * M_PI / 180.0) << "heading " << heading * 180 / M_PI << " deg";
   EXPECT_EQ(best.features.collision_points, 0u);
   EXPECT_GT(best.features.target_points, 50u);
+}
+
+TEST(Search, FaceYawsSquareGyWithTheWallsNearThePivot) {
+  const GripperModel model;
+  const Eigen::Vector3d box_size(0.13, 0.075, 0.16);
+  const auto facesOf = [&](const Scene& scene, const Eigen::Isometry3d& intended, const SearchParams& params) {
+    const PoseFrame frame(intended, kPivotG);
+    const Eigen::Isometry3d camera = grasp_adjust::testing::lookAt(
+        intended.translation(), intended * Eigen::Vector3d(1, 0, 0), intended.linear().col(1));
+    const auto sensor = grasp_adjust::testing::renderCloud(scene, camera, 320, 240, 160.0, 1.0, 0.0005, 5);
+    const auto cloud = prepareCloud(sensor, camera.cast<float>(), PrepareParams(), scene.has_table, scene.table_height,
+                                    searchRegion(SearchMode::kGlobal, frame, model, params));
+    std::vector<double> yaws;
+    for (const PoseOffset& f : faceStarts(*cloud, frame, params)) yaws.push_back(f.yaw);
+    return yaws;
+  };
+  const SearchParams params;
+  for (const double deg : {-28.0, -12.0, 17.0, 65.0}) {
+    // An upright box before a side pregrasp heading along +x (Gy along +y): Gy squares with its walls at the box's
+    // yaw modulo 90 deg, folded to [-45, 45).
+    Scene scene;
+    scene.shapes.push_back(boxOnTable(0.0, 0.0, deg * M_PI / 180, box_size));
+    const Eigen::Vector3d pivot(-0.11, 0.0, 0.06);
+    const auto yaws = facesOf(scene, sideGrasp(pivot, 0.0), params);
+    ASSERT_FALSE(yaws.empty()) << deg;
+    const double expected = std::remainder(deg * M_PI / 180, M_PI / 2);
+    EXPECT_LT(std::abs(std::remainder(yaws.front() - expected, M_PI / 2)), 2.0 * M_PI / 180)
+        << deg << " deg: " << yaws.front() * 180 / M_PI;
+    EXPECT_GE(yaws.front(), -M_PI / 4);
+    EXPECT_LT(yaws.front(), M_PI / 4);
+  }
+  // Two boxes at different yaws, both near the pivot: one yaw each (in either order: each shows about as much wall).
+  Scene two;
+  two.shapes.push_back(boxOnTable(0.0, -0.06, 20 * M_PI / 180, box_size));
+  two.shapes.push_back(boxOnTable(0.0, 0.05, -30 * M_PI / 180, Eigen::Vector3d(0.05, 0.05, 0.16)));
+  const auto both = facesOf(two, sideGrasp(Eigen::Vector3d(-0.09, 0.0, 0.06), 0.0), params);
+  ASSERT_EQ(both.size(), 2u);
+  std::vector<double> degs{both[0] * 180 / M_PI, both[1] * 180 / M_PI};
+  std::sort(degs.begin(), degs.end());
+  EXPECT_NEAR(degs[0], -30.0, 2.0);
+  EXPECT_NEAR(degs[1], 20.0, 2.0);
+  // One box alone: its edges' normals make no second yaw.
+  for (const double deg : {-28.0, 17.0}) {
+    Scene one;
+    one.shapes.push_back(boxOnTable(0.0, 0.0, deg * M_PI / 180, box_size));
+    EXPECT_EQ(facesOf(one, sideGrasp(Eigen::Vector3d(-0.11, 0.0, 0.06), 0.0), params).size(), 1u) << deg;
+  }
+  // Nothing: a steep Gy (no yaw about the vertical squares it), face_yaws 0, or the walls farther than face_radius.
+  Scene box;
+  box.shapes.push_back(boxOnTable(0.0, 0.0, 0.3, box_size));
+  const Eigen::Isometry3d steep =
+      sideGrasp(Eigen::Vector3d(-0.11, 0.0, 0.06), 0.0) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
+  EXPECT_TRUE(facesOf(box, steep, params).empty());
+  SearchParams off = params;
+  off.face_yaws = 0;
+  EXPECT_TRUE(facesOf(box, sideGrasp(Eigen::Vector3d(-0.11, 0.0, 0.06), 0.0), off).empty());
+  SearchParams near = params;
+  near.face_radius = 0.02;
+  EXPECT_TRUE(facesOf(box, sideGrasp(Eigen::Vector3d(-0.14, 0.0, 0.06), 0.0), near).empty());
+  // min_space_points 0 (allowed): a top grasp, whose approach faces no wall, still gets finite starts, and every face
+  // start's grid, with the hand about it and the descent's travel, lies in the cropped region (the crop is made
+  // before the face starts): here the box stands 7 cm aside, its walls within a wider face_radius.
+  SearchParams any = params;
+  any.min_space_points = 0;
+  any.face_radius = 0.3;
+  Scene aside;
+  aside.shapes.push_back(boxOnTable(0.0, 0.12, 0.3, box_size));
+  for (const Eigen::Isometry3d& intended :
+       {topGrasp({-0.1, 0.0, 0.2}, 0.0), sideGrasp(Eigen::Vector3d(-0.11, 0.0, 0.06), 0.0)}) {
+    const PoseFrame frame(intended, kPivotG);
+    const Eigen::Isometry3d camera = grasp_adjust::testing::lookAt(
+        intended.translation(), intended * Eigen::Vector3d(1, 0, 0), intended.linear().col(1));
+    const auto sensor = grasp_adjust::testing::renderCloud(aside, camera, 320, 240, 160.0, 1.0, 0.0005, 5);
+    const Region region = searchRegion(SearchMode::kGlobal, frame, model, any);
+    const auto cloud =
+        prepareCloud(sensor, camera.cast<float>(), PrepareParams(), aside.has_table, aside.table_height, region);
+    const auto faces = faceStarts(*cloud, frame, any);
+    ASSERT_FALSE(faces.empty()) << intended.translation().transpose();
+    const float reach = static_cast<float>(model.radiusAbout(model.box(BoxId::kTarget).centre()) +
+                                           2.0 * (any.coarse_steps + any.max_deep_steps) * any.translation_step);
+    for (const PoseOffset& s : startPoses(SearchMode::kGlobal, frame, any, faces)) {
+      ASSERT_TRUE(s.translation.allFinite());
+      const Eigen::Vector3f pivot = (frame.pivotWorld() + s.translation).cast<float>();
+      EXPECT_TRUE((pivot.array() - reach >= region.min.array()).all() &&
+                  (pivot.array() + reach <= region.max.array()).all())
+          << s.translation.transpose();
+    }
+  }
+  SearchParams bad = params;
+  bad.face_yaws = -1;
+  EXPECT_FALSE(validate(bad).empty());
+  bad = params;
+  bad.face_radius = 0.0;
+  EXPECT_FALSE(validate(bad).empty());
+}
+
+TEST(Search, ApproachTurnBoundsSideGraspsOnly) {
+  SearchParams params;
+  const auto side = approachYawWindow(sideGrasp(Eigen::Vector3d(0, 0, 0.1), 0.3), params);
+  EXPECT_NEAR(side.first, -params.max_approach_turn, 1e-9);
+  EXPECT_NEAR(side.second, params.max_approach_turn, 1e-9);
+  const auto top = approachYawWindow(topGrasp({0, 0, 0.1}, 0.3), params);
+  EXPECT_TRUE(std::isinf(top.first) && std::isinf(top.second));
+  // An approach tilted 30 deg down: a yaw psi turns it by acos(0.75 cos(psi) + 0.25), so 50 deg needs more yaw.
+  const Eigen::Isometry3d tilted =
+      sideGrasp(Eigen::Vector3d(0, 0, 0.1), 0.0) * Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitY());
+  const double psi = approachYawWindow(tilted, params).second;
+  EXPECT_NEAR(std::acos(0.75 * std::cos(psi) + 0.25), params.max_approach_turn, 1e-9);
+  params.min_yaw = -0.1;  // the caller's window stays where it is narrower
+  EXPECT_DOUBLE_EQ(approachYawWindow(sideGrasp(Eigen::Vector3d(0, 0, 0.1), 0.0), params).first, -0.1);
+  params.max_approach_turn = 3.1416;
+  EXPECT_TRUE(validate(params).empty());
+  EXPECT_TRUE(std::isinf(approachYawWindow(sideGrasp(Eigen::Vector3d(0, 0, 0.1), 0.0), params).second));
+  params.max_approach_turn = 0.0;
+  EXPECT_FALSE(validate(params).empty());
+
+  // An upright box showing the hand its 13 cm long face, turned 75 deg: its 6 cm lie across a turn the camera saw
+  // none of the depth of. Bounded, no result turns past 50 deg; unbounded (the paper), one does (measured: 53.6 deg,
+  // the third best; the check that this scene tests anything).
+  Scene scene;
+  scene.shapes.push_back(boxOnTable(0.0, 0.0, 75 * M_PI / 180, Eigen::Vector3d(0.13, 0.06, 0.14)));
+  const Eigen::Isometry3d intended = sideGrasp(Eigen::Vector3d(-0.05, 0.0, 0.08), 0.0);
+  const SearchRun bounded = runSearch(scene, intended, SearchMode::kGlobal);
+  for (const GraspResult& r : bounded.outcome.results)
+    EXPECT_LE(std::abs(r.offset.yaw), 50 * M_PI / 180 + 1e-9) << r.offset.yaw * 180 / M_PI;
+  SearchParams paper;
+  paper.max_approach_turn = M_PI;
+  const SearchRun unbounded = runSearch(scene, intended, SearchMode::kGlobal, paper);
+  ASSERT_FALSE(unbounded.outcome.results.empty());
+  EXPECT_TRUE(std::any_of(unbounded.outcome.results.begin(), unbounded.outcome.results.end(),
+                          [](const GraspResult& r) { return std::abs(r.offset.yaw) > 50 * M_PI / 180; }));
+}
+
+TEST(Search, DeepCandidatesTakeTheBestOfEveryStartYawFirst) {
+  // Coarse results: four from the +45 deg starts, all better than the best of the 0 and -45 deg starts.
+  std::vector<GraspResult> coarse;
+  std::vector<double> start_yaws;
+  const auto add = [&](double cost, double start_yaw, double x, double yaw) {
+    GraspResult r;
+    r.cost = cost;
+    r.offset.translation.x() = x;
+    r.offset.yaw = yaw;
+    coarse.push_back(r);
+    start_yaws.push_back(start_yaw);
+  };
+  add(-10, M_PI / 4, 0.00, 0.7);
+  add(-9, M_PI / 4, 0.03, 0.7);
+  add(-9.5, M_PI / 4, 0.0005, 0.7);  // the coarse pass brought it onto the first: a duplicate
+  add(-8, M_PI / 4, 0.06, 0.7);
+  add(-7, M_PI / 4, 0.09, 0.7);
+  add(-3, 0.0, 0.00, 0.0);
+  add(-2, -M_PI / 4, 0.00, -0.6);
+  add(-1, -M_PI / 4, 0.03, -0.6);
+  SearchParams params;
+  params.deep_candidates = 4;
+  const auto costs = [](const std::vector<GraspResult>& v) {
+    std::vector<double> c;
+    for (const GraspResult& r : v) c.push_back(r.cost);
+    return c;
+  };
+  EXPECT_EQ(costs(deepCandidates(coarse, start_yaws, params)), (std::vector<double>{-10, -9, -3, -2}));
+  params.deep_candidates = 6;
+  EXPECT_EQ(costs(deepCandidates(coarse, start_yaws, params)), (std::vector<double>{-10, -9, -8, -7, -3, -2}));
+  params.deep_candidates = 2;  // fewer slots than start yaws: the best start yaws' bests
+  EXPECT_EQ(costs(deepCandidates(coarse, start_yaws, params)), (std::vector<double>{-10, -3}));
+  params.deep_every_start_yaw = false;  // the paper's queue: the p best by cost
+  params.deep_candidates = 4;
+  EXPECT_EQ(costs(deepCandidates(coarse, start_yaws, params)), (std::vector<double>{-10, -9.5, -9, -8}));
+  EXPECT_TRUE(deepCandidates({}, {}, params).empty());
+}
+
+TEST(Search, GlobalSearchSquaresASideGraspWithAnUprightBoxTurnedUpTo30Degrees) {
+  // The paper's side tea box experiment from the fixed side pregrasp (the grasp 2.5 cm short of the near face), the
+  // box turned -30..30 deg. The paper's search often ends on a corner, 40-70 deg off the box; ours (face starts,
+  // every start yaw in the deep descent, the slide into the target box) squares the hand with the box every time.
+  const GripperModel model;
+  const double fingertips_past_pivot = model.box(BoxId::kSpace).max.x() - kPivotG.x();
+  const Eigen::Vector3d pivot(-0.065 - 0.025 - fingertips_past_pivot, 0.0, 0.06);
+  SearchParams paper;
+  paper.deep_every_start_yaw = false;
+  paper.advance_into_target = false;
+  paper.face_yaws = 0;
+  int paper_corners = 0;
+  for (double deg = -30; deg <= 30; deg += 2) {
+    const double box_yaw = deg * M_PI / 180;
+    Scene scene;
+    scene.shapes.push_back(boxOnTable(0.0, 0.0, box_yaw, Eigen::Vector3d(0.13, 0.075, 0.16)));
+    const auto headingError = [&](const SearchRun& run) {
+      const Eigen::Vector3d gx = run.outcome.results.front().pose.linear().col(0);
+      return std::abs(std::atan2(gx.y(), gx.x()) - box_yaw) * 180 / M_PI;
+    };
+    const SearchRun ours = runSearch(scene, sideGrasp(pivot, 0.0), SearchMode::kGlobal);
+    ASSERT_FALSE(ours.outcome.results.empty()) << deg;
+    EXPECT_LT(headingError(ours), 7.0) << deg << " deg";
+    const GraspResult& best = ours.outcome.results.front();
+    EXPECT_EQ(best.features.collision_points, 0u);
+    EXPECT_GT(best.features.target_points, 30u) << deg;
+    const SearchRun theirs = runSearch(scene, sideGrasp(pivot, 0.0), SearchMode::kGlobal, paper);
+    if (theirs.outcome.results.empty() || headingError(theirs) > 20.0) ++paper_corners;
+  }
+  EXPECT_GE(paper_corners, 15) << "the paper's search must miss often for this test to show anything";
 }
 
 TEST(Search, ObstacleBesideObjectPushesPoseAway) {
@@ -299,6 +523,30 @@ TEST(Search, PivotRegionKeepsTheGraspOnTheAimedObjectBehindAnObstacle) {
   const SearchRun can = runSearch(scene, unbounded.outcome.results.front().pose, SearchMode::kSinglePose, params);
   ASSERT_EQ(can.outcome.results.size(), 1u);
   EXPECT_FALSE(can.outcome.results.front().viable);
+  // A region holding the can grasp's pivot but not the can: the points between the fingers lie outside it, so the
+  // pose is not viable, unless every point may (max_outside_region 1: the pivot alone is bounded).
+  SearchParams around_pivot;
+  const Eigen::Vector3d can_pivot = unbounded.outcome.results.front().pose * kPivotG;
+  around_pivot.pivot_region =
+      Eigen::AlignedBox3d(can_pivot - Eigen::Vector3d::Constant(0.005), can_pivot + Eigen::Vector3d::Constant(0.005));
+  // Scored on the unbounded search's own cloud, where that pose was viable.
+  GraspEvaluator at_can(model, unbounded.cloud, PoseFrame(unbounded.outcome.results.front().pose, kPivotG),
+                        EvaluationParams());
+  EXPECT_TRUE(search(at_can, SearchMode::kSinglePose, SearchParams()).results.front().viable);
+  EXPECT_FALSE(search(at_can, SearchMode::kSinglePose, around_pivot).results.front().viable);
+  // A search in that region says why it found nothing: descents that ended viable but for the region.
+  GraspEvaluator local_at_can(model, unbounded.cloud, PoseFrame(unbounded.outcome.results.front().pose, kPivotG),
+                              EvaluationParams());
+  const SearchOutcome refused = search(local_at_can, SearchMode::kLocal, around_pivot);
+  EXPECT_TRUE(refused.results.empty());
+  EXPECT_GT(refused.outside_region, 0u);
+  around_pivot.max_outside_region = 1.0;
+  EXPECT_TRUE(search(at_can, SearchMode::kSinglePose, around_pivot).results.front().viable);
+  const SearchOutcome allowed = search(local_at_can, SearchMode::kLocal, around_pivot);
+  EXPECT_FALSE(allowed.results.empty());
+  EXPECT_EQ(allowed.outside_region, 0u);
+  around_pivot.max_outside_region = 1.5;
+  EXPECT_FALSE(validate(around_pivot).empty());
 
   SearchParams bad;
   bad.pivot_region = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, std::nan(""), 0.1));

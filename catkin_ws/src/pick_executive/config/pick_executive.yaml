@@ -10,6 +10,9 @@ fingertip_offset: 0.186          # G to the fingertip front along Gx (pr2_sim_bu
 top_clearance: 0.18              # fingertips above the table at the top pregrasp (paper)
 side_clearance: 0.06             # fingertips above the table at the side pregrasp (paper)
 side_standoff: 0.15              # fingertips this far before the workspace centre at the side pregrasp (ours)
+side_max_turn: 0.8727            # rad (50 deg), the most a side pickup's grasp may turn from its pregrasp's heading over all its
+                                 # searches (ours: turned further, the hand came at the tea box across depth no look
+                                 # saw and closed on a corner or on nothing; 3.1416: unbounded)
 backoff: 0.10                    # pregrasp = grasp backed off along Gx (design notes section 2)
 
 # --- Motion and grasp ---

@@ -6,6 +6,9 @@
   <arg name="cloud" default="gripper_stereo/points2"/>
   <arg name="image" default="gripper_stereo/left/image_raw"
        doc="the gripper camera's raw left image, the frames its clouds are made of (timing only: frame-to-grasp latency)"/>
+  <arg name="image_rect" default="gripper_stereo/textured/left/image_rect"
+       doc="the rectified left image the chain matches, and its disparity (timing only: the latency's stages)"/>
+  <arg name="disparity" default="gripper_stereo/textured/disparity"/>
   <arg name="head_cloud" default="head_stereo/points2" doc="the head's cloud, for AUTO pregrasps (read once per pickup)"/>
   <arg name="table_height" default="0.75"/>
   <arg name="hand_model" default="$(find grasp_adjust)/config/gripper_model.yaml"
@@ -30,6 +33,8 @@
     <rosparam param="bin_position" subst_value="true">$(arg bin_position)</rosparam>
     <remap from="cloud" to="$(arg cloud)"/>
     <remap from="image" to="$(arg image)"/>
+    <remap from="image_rect" to="$(arg image_rect)"/>
+    <remap from="disparity" to="$(arg disparity)"/>
     <remap from="head_cloud" to="$(arg head_cloud)"/>
     <remap from="move_gripper" to="$(arg move_action)"/>
     <remap from="gripper_command" to="$(arg gripper_action)"/>

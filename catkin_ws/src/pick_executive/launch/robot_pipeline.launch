@@ -78,6 +78,8 @@
     <arg name="start_manager" value="false"/>
     <arg name="cloud" value="$(arg camera)/points2"/>
     <arg name="image" value="$(arg camera)/left/image_raw"/>
+    <arg name="image_rect" value="$(eval arg('camera') + '/' + ('' if arg('stream') == 'raw' else arg('stream') + '/') + 'left/image_rect')"/>
+    <arg name="disparity" value="$(eval arg('camera') + '/' + ('' if arg('stream') == 'raw' else arg('stream') + '/') + 'disparity')"/>
     <arg name="head_cloud" value="$(arg head_cloud)"/>
     <arg name="table_height" value="$(arg table_height)"/>
     <arg name="move_action" value="$(arg move_action)"/>

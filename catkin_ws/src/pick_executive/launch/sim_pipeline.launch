@@ -73,6 +73,8 @@
     <arg name="manager" value="sim_manager"/>
     <arg name="start_manager" value="false"/>
     <arg name="cloud" value="$(arg cloud)"/>
+    <arg name="image_rect" value="$(eval 'gripper_stereo/' + ('' if arg('stream') == 'raw' else arg('stream') + '/') + 'left/image_rect')"/>
+    <arg name="disparity" value="$(eval 'gripper_stereo/' + ('' if arg('stream') == 'raw' else arg('stream') + '/') + 'disparity')"/>
     <arg name="table_height" value="$(arg table_height)"/>
   </include>
   <include if="$(arg rviz)" file="$(find grasp_rviz)/launch/rviz.launch">

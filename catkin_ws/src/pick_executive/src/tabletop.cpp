@@ -169,6 +169,14 @@ std::pair<double, double> squeezeYawWindow(const Eigen::Isometry3d& grasp, const
   return {-max_angle - d, max_angle - d};
 }
 
+std::pair<double, double> turnYawWindow(const Eigen::Isometry3d& grasp, double heading, double max_turn) {
+  if (max_turn >= M_PI) return {-M_PI, M_PI};  // every heading is within pi of any other
+  const Eigen::Vector3d gx = grasp.linear().col(0);
+  // A yaw offset psi gives the grasp the heading atan2(gx) + psi; the window keeps that within max_turn of heading.
+  const double turned = std::remainder(std::atan2(gx.y(), gx.x()) - heading, 2 * M_PI);
+  return {std::max(-M_PI, -max_turn - turned), std::min(M_PI, max_turn - turned)};
+}
+
 int aimedCluster(const std::vector<TabletopCluster>& clusters, const Eigen::Vector2d& aim, double max_offset) {
   int best = -1;
   double best_gap = 0, best_centre = 0;

@@ -458,5 +458,45 @@ class RunnerOptionsTest(unittest.TestCase):
         self.assertEqual((tot["scenes"], tot["present"], tot["removed"]), (1, 1, 1))
 
 
+class LatencyTest(unittest.TestCase):
+    LOG = [
+        "[ INFO] [1766390000.1, 12.5]: pick_executive: frame to local grasp 41.6 ms (wall): 28.2 frame to cloud (the "
+        "stereo chain: 10.1 to the rectified image, 15.0 to the disparity, 3.1 to the cloud), 13.4 cloud to grasp "
+        "[topics: /rosout]",
+        "[ INFO] [1766390001.1, 13.0]: grasp_adjust: goal prepared in 11.0 ms: 0.0 for the cloud, 0.1 tf, 4.5 "
+        "conversion, 6.4 crop and normals",
+        "[ INFO] [1766390002.1, 13.5]: pick_executive: frame to local grasp 60.0 ms (wall): 40.0 frame to cloud (the "
+        "stereo chain: ? to the rectified image, ? to the disparity, 12.0 to the cloud), 20.0 cloud to grasp",
+        "[ WARN] unrelated: frame to local grasp is mentioned here without numbers",
+    ]
+
+    def test_samples_and_missing_stages(self):
+        samples = ex.latency_samples(self.LOG)
+        self.assertEqual(samples["frame to local grasp"], [41.6, 60.0])
+        self.assertEqual(samples["frame to rectified image"], [10.1])  # the second line's stage did not arrive
+        self.assertEqual(samples["disparity to cloud"], [3.1, 12.0])
+        self.assertEqual(samples["conversion (hand filter inside)"], [4.5])
+        self.assertEqual(samples["cloud to local grasp"], [])
+
+    def test_percentile_matches_linear_interpolation(self):
+        self.assertEqual(ex.percentile([3.0, 1.0, 2.0], 50), 2.0)
+        self.assertAlmostEqual(ex.percentile([0.0, 10.0], 90), 9.0)
+        self.assertEqual(ex.percentile([5.0], 90), 5.0)
+        with self.assertRaises(ValueError):
+            ex.percentile([], 50)
+
+    def test_table_and_verdict(self):
+        stats = ex.latency_stats(ex.latency_samples(self.LOG))
+        self.assertNotIn("cloud to local grasp", stats)
+        self.assertEqual(stats["frame to local grasp"], {"n": 2, "median": 50.8, "p90": 58.2, "min": 41.6,
+                                                         "max": 60.0})
+        table = ex.latency_table(stats)
+        self.assertIn("not met", table)
+        self.assertEqual(len({line.count("|") for line in table.splitlines() if line.startswith("|")}), 1)
+        met = ex.latency_table(ex.latency_stats(ex.latency_samples(self.LOG[:2])))
+        self.assertIn("met by every local grasp", met)
+        self.assertEqual(ex.latency_table({}), "")
+
+
 if __name__ == "__main__":
     unittest.main()

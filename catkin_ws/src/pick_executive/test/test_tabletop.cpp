@@ -303,3 +303,29 @@ TEST(Tabletop, SqueezeYawWindowKeepsGyNearTheAxisEitherWay) {
     EXPECT_EQ(lo <= 0.0 && 0.0 <= hi, off(grasp) <= max_angle) << "Gy at " << gy_yaw;
   }
 }
+
+TEST(Tabletop, TurnYawWindowBoundsTheTotalTurnFromThePregraspsHeading) {
+  const double max_turn = 50.0 * M_PI / 180;
+  const auto sideAt = [](double heading) {
+    Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
+    g.linear() = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return g;
+  };
+  const auto headingOf = [](const Eigen::Isometry3d& g) { return std::atan2(g.linear()(1, 0), g.linear()(0, 0)); };
+  for (const double pregrasp : {0.0, 1.5, -3.0}) {
+    for (const double already : {0.0, -0.8, 0.6}) {
+      // A grasp the global search turned already: the local search may turn it back, or on up to the bound.
+      const Eigen::Isometry3d grasp = sideAt(pregrasp + already);
+      const auto [lo, hi] = turnYawWindow(grasp, pregrasp, max_turn);
+      for (const double yaw : {lo, hi}) {
+        const double total = std::remainder(headingOf(sideAt(pregrasp + already + yaw)) - pregrasp, 2 * M_PI);
+        EXPECT_NEAR(std::abs(total), max_turn, 1e-9) << pregrasp << " " << already;
+      }
+      EXPECT_EQ(lo <= 0.0 && 0.0 <= hi, std::abs(already) <= max_turn) << already;
+    }
+  }
+  // pi: never narrower than the action's own [-pi, pi].
+  const auto [lo, hi] = turnYawWindow(sideAt(0.4), 0.0, M_PI);
+  EXPECT_DOUBLE_EQ(lo, -M_PI);
+  EXPECT_DOUBLE_EQ(hi, M_PI);
+}

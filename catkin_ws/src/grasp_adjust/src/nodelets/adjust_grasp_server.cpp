@@ -85,6 +85,7 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
   s.rotation_offset = c.rotation_offset;
   s.coarse_steps = c.coarse_steps;
   s.deep_candidates = c.deep_candidates;
+  s.deep_every_start_yaw = c.deep_every_start_yaw;
   s.max_deep_steps = c.max_deep_steps;
   s.translation_step = c.translation_step;
   s.rotation_step = c.rotation_step;
@@ -97,6 +98,11 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
   s.recentre_max_shift = c.recentre_max_shift;
   s.max_advance = c.max_advance;
   s.advance_step = c.advance_step;
+  s.advance_into_target = c.advance_into_target;
+  s.face_yaws = c.face_yaws;
+  s.face_radius = c.face_radius;
+  s.max_outside_region = c.max_outside_region;
+  s.max_approach_turn = c.max_approach_turn;
   const std::string problem = validate(s);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!problem.empty()) {
@@ -299,12 +305,20 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     }
   }
   if (!viable(job.outcome)) {
-    return fail(AdjustGraspResult::NO_VIABLE_GRASP,
-                "no viable grasp: " + std::to_string(job.outcome.candidates_touching) + " of " +
-                    std::to_string(job.outcome.candidates) + " start poses touch the cloud (" +
-                    std::to_string(prepared->size()) +
-                    " points within reach), and no descent ended with points in the hand and no collision" +
-                    (limits.has_target ? " with its grasp point in the target region" : "") + recentred);
+    return fail(
+        AdjustGraspResult::NO_VIABLE_GRASP,
+        "no viable grasp: " + std::to_string(job.outcome.candidates_touching) + " of " +
+            std::to_string(job.outcome.candidates) + " start poses touch the cloud (" +
+            std::to_string(prepared->size()) +
+            " points within reach), and no descent ended with points in the hand and no collision" +
+            (limits.has_target ? " with its grasp point and most points between its fingers in the target region"
+                               : "") +
+            (job.outcome.outside_region > 0
+                 ? " (" + std::to_string(job.outcome.outside_region) +
+                       " descents ended on grasps holding too many points outside the target region: "
+                       "max_outside_region)"
+                 : "") +
+            recentred);
   }
   return job;
 }

@@ -120,4 +120,12 @@ ClearPregrasp clearPregraspAbove(const TabletopCluster& cluster, const pcl::Poin
 std::pair<double, double> squeezeYawWindow(const Eigen::Isometry3d& grasp, const Eigen::Vector3d& axis,
                                            double max_angle);
 
+/**
+ * @brief The yaw offsets [first, second] (rad, about the world vertical; AdjustGrasp.action's min_yaw and max_yaw)
+ * that keep the heading of @p grasp's approach Gx within @p max_turn (rad, (0, pi]) of @p heading (rad): a side
+ * pickup's bound on its searches' total turn (pick_executive's ~side_max_turn). Clamped to [-pi, pi], and all of
+ * it for a max_turn of pi or more.
+ */
+std::pair<double, double> turnYawWindow(const Eigen::Isometry3d& grasp, double heading, double max_turn);
+
 }  // namespace pick_executive

@@ -3,6 +3,7 @@
 #include <grasp_adjust/prepared_cloud.h>
 #include <pcl/common/transforms.h>
 #include <pcl_conversions/pcl_conversions.h>
+#include <stereo_msgs/DisparityImage.h>
 
 #include <tf2_eigen/tf2_eigen.h>
 
@@ -172,6 +173,11 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("auto_squeeze_max_angle", auto_squeeze_max_angle_, auto_squeeze_max_angle_);
   pnh_.param("auto_squeeze_fill", auto_squeeze_fill_, auto_squeeze_fill_);
   pnh_.param("auto_squeeze_width_slack", auto_squeeze_width_slack_, auto_squeeze_width_slack_);
+  pnh_.param("side_max_turn", side_max_turn_, side_max_turn_);
+  if (!(side_max_turn_ > 0 && side_max_turn_ <= M_PI + 1e-4)) {
+    ROS_ERROR("pick_executive: ~side_max_turn %g rad outside (0, pi]; back to 50 deg", side_max_turn_);
+    side_max_turn_ = 50.0 * M_PI / 180.0;
+  }
   const std::string tt_error = tabletop_.validate();
   if (!tt_error.empty() || half.size() != 2 || !(auto_depth_ >= 0) || auto_give_up_ < 1 ||
       !(auto_clearance_ >= 0 && auto_clearance_ < 0.1) || auto_clearance_points_ < 0 ||
@@ -418,17 +424,25 @@ PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const r
   auto latest = std::make_shared<sensor_msgs::PointCloud2ConstPtr>();
   auto arrival = std::make_shared<ros::WallTime>();
   auto guard = std::make_shared<std::mutex>();
-  // The gripper camera's frames (the left image of each raw pair, on `image`) stamped like its clouds, for the
-  // frame-to-grasp latency: when each arrived. In a shared manager this is one more pointer to messages the chain
-  // already takes.
-  auto frames = std::make_shared<std::deque<std::pair<ros::Time, ros::WallTime>>>();
-  ros::Subscriber frame_sub;
+  // The stereo chain's messages stamped like its clouds, for the frame-to-grasp latency and its stages: when each
+  // camera frame (the left image of each raw pair, on `image`), rectified left image and disparity arrived. In a
+  // shared manager this is one more pointer to messages the chain already takes.
+  using Arrivals = std::deque<std::pair<ros::Time, ros::WallTime>>;
+  auto stages = std::make_shared<std::array<Arrivals, kStages>>();
+  const auto note = [stages, guard](Stage stage, const ros::Time& stamp) {
+    std::lock_guard<std::mutex> lock(*guard);
+    Arrivals& a = (*stages)[stage];
+    a.emplace_back(stamp, ros::WallTime::now());
+    if (a.size() > 16) a.pop_front();
+  };
+  std::vector<ros::Subscriber> stage_subs;
   if (topic == "cloud") {
-    frame_sub = nh_.subscribe<sensor_msgs::Image>("image", 4, [frames, guard](const sensor_msgs::ImageConstPtr& msg) {
-      std::lock_guard<std::mutex> lock(*guard);
-      frames->emplace_back(msg->header.stamp, ros::WallTime::now());
-      if (frames->size() > 16) frames->pop_front();
-    });
+    stage_subs.push_back(nh_.subscribe<sensor_msgs::Image>(
+        "image", 4, [note](const sensor_msgs::ImageConstPtr& m) { note(kFrame, m->header.stamp); }));
+    stage_subs.push_back(nh_.subscribe<sensor_msgs::Image>(
+        "image_rect", 4, [note](const sensor_msgs::ImageConstPtr& m) { note(kRectified, m->header.stamp); }));
+    stage_subs.push_back(nh_.subscribe<stereo_msgs::DisparityImage>(
+        "disparity", 4, [note](const stereo_msgs::DisparityImageConstPtr& m) { note(kDisparity, m->header.stamp); }));
   }
   // Subscribed only while needed: with nothing listening the stereo chain renders and computes nothing.
   ros::Subscriber sub = nh_.subscribe<sensor_msgs::PointCloud2>(
@@ -444,9 +458,11 @@ PickExecutive::Status PickExecutive::waitCloud(const std::string& topic, const r
       if (*latest && (*latest)->header.stamp > after) {
         *cloud = *latest;
         cloud_arrival_ = *arrival;
-        frame_arrival_ = ros::WallTime();
-        for (const auto& f : *frames) {
-          if (f.first == (*latest)->header.stamp) frame_arrival_ = f.second;
+        for (int k = 0; k < kStages; ++k) {
+          stage_arrival_[k] = ros::WallTime();
+          for (const auto& f : (*stages)[k]) {
+            if (f.first == (*latest)->header.stamp) stage_arrival_[k] = f.second;
+          }
         }
         return {};
       }
@@ -528,9 +544,24 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   const std::string what = mode == grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH ? "GLOBAL_SEARCH" : "LOCAL_SEARCH";
   // An elongated AUTO target is squeezed across its narrow side (squeezeYawWindow): the search stays within the
   // angle of it, and only if nothing viable lies there does it run unbounded (the grasp it finds may still hold).
-  goal.limit_yaw = have_squeeze_axis_ && intended.header.frame_id == frame_;
+  // A side pickup's searches keep the grasp within side_max_turn of the pregrasp's heading (turnYawWindow), whatever
+  // else bounds them.
+  const bool in_frame = intended.header.frame_id == frame_;
+  const bool turn_bound = in_frame && std::isfinite(pickup_heading_) && side_max_turn_ < M_PI;
+  const auto turn =
+      turn_bound ? turnYawWindow(fromMsg(intended.pose), pickup_heading_, side_max_turn_) : std::make_pair(-M_PI, M_PI);
+  goal.limit_yaw = (have_squeeze_axis_ && in_frame) || turn_bound;
+  bool squeezed = false;
   if (goal.limit_yaw) {
-    const auto window = squeezeYawWindow(fromMsg(intended.pose), squeeze_axis_, auto_squeeze_max_angle_);
+    auto window = turn;
+    if (have_squeeze_axis_ && in_frame) {
+      const auto squeeze = squeezeYawWindow(fromMsg(intended.pose), squeeze_axis_, auto_squeeze_max_angle_);
+      // Both bounds where they overlap; where they do not, the turn's (a squeeze the turn forbids cannot be had).
+      if (std::max(squeeze.first, turn.first) <= std::min(squeeze.second, turn.second)) {
+        window = {std::max(squeeze.first, turn.first), std::min(squeeze.second, turn.second)};
+        squeezed = true;
+      }
+    }
     goal.min_yaw = window.first;
     goal.max_yaw = window.second;
   }
@@ -540,11 +571,13 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   if (!s.ok()) return s;
   auto r = adjust_client_->getResult();
   using AR = grasp_adjust::AdjustGraspResult;
-  if (goal.limit_yaw && r->error_code == AR::NO_VIABLE_GRASP) {
-    ROS_INFO(
-        "pick_executive: %s: no viable grasp within %.0f deg of the object's narrow axis (%s); searching unbounded",
-        what.c_str(), auto_squeeze_max_angle_ * 180.0 / M_PI, r->error_message.c_str());
-    goal.limit_yaw = false;
+  if (squeezed && r->error_code == AR::NO_VIABLE_GRASP) {
+    ROS_INFO("pick_executive: %s: no viable grasp within %.0f deg of the object's narrow axis (%s); searching %s",
+             what.c_str(), auto_squeeze_max_angle_ * 180.0 / M_PI, r->error_message.c_str(),
+             turn_bound ? "within the side pickup's turn" : "unbounded");
+    goal.limit_yaw = turn_bound;
+    goal.min_yaw = turn.first;
+    goal.max_yaw = turn.second;
     adjust_client_->sendGoal(goal);
     s = waitDone(*adjust_client_, "adjust_grasp " + what, adjust_timeout_, PickupResult::NO_VIABLE_GRASP);
     if (!s.ok()) return s;
@@ -685,6 +718,19 @@ void PickExecutive::execute(const PickupGoalConstPtr& goal) {
 
 PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) {
   have_squeeze_axis_ = false;  // only an AUTO pregrasp knows the object's narrow side
+  pickup_heading_ = std::numeric_limits<double>::quiet_NaN();
+  const Status s = pregraspPose(goal, pregrasp);
+  if (!s.ok()) return s;
+  // The heading a side pickup's grasps keep near (side_max_turn), in our frame.
+  Eigen::Isometry3d pose;
+  if (inFrame(*pregrasp, PickupResult::INVALID_GOAL, "pregrasp", &pose).ok() && !isTopGrasp(pose)) {
+    const Eigen::Vector3d gx = pose.linear().col(0);
+    pickup_heading_ = std::atan2(gx.y(), gx.x());
+  }
+  return s;
+}
+
+PickExecutive::Status PickExecutive::pregraspPose(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) {
   if (goal.pregrasp == PickupGoal::TOP || goal.pregrasp == PickupGoal::SIDE) {
     const std::string e = workspace_.validate();
     if (!e.empty()) return {PickupResult::INVALID_GOAL, e};
@@ -1034,12 +1080,22 @@ PickExecutive::Status PickExecutive::attempt(const PickupGoal& goal, const geome
           "%.1f to the result",
           (now - cloud_arrival_).toSec() * 1e3, (adjust_sent_ - cloud_arrival_).toSec() * 1e3, adjust_prepare_ * 1e3,
           (adjust_search_ - adjust_prepare_) * 1e3, ((now - adjust_sent_).toSec() - adjust_search_) * 1e3);
-      if (!frame_arrival_.isZero()) {
+      const ros::WallTime& frame = stage_arrival_[kFrame];
+      if (!frame.isZero()) {
+        // The chain's stages, each from the one before it: sync and rectification, matching, the cloud.
+        const auto since = [](const ros::WallTime& t, const ros::WallTime& from) {
+          if (t.isZero() || from.isZero()) return std::string("?");
+          char ms[32];
+          std::snprintf(ms, sizeof(ms), "%.1f", (t - from).toSec() * 1e3);
+          return std::string(ms);
+        };
         ROS_INFO(
-            "pick_executive: frame to local grasp %.1f ms (wall): %.1f frame to cloud (the stereo chain), %.1f "
-            "cloud to grasp",
-            (now - frame_arrival_).toSec() * 1e3, (cloud_arrival_ - frame_arrival_).toSec() * 1e3,
-            (now - cloud_arrival_).toSec() * 1e3);
+            "pick_executive: frame to local grasp %.1f ms (wall): %.1f frame to cloud (the stereo chain: %s to the "
+            "rectified image, %s to the disparity, %s to the cloud), %.1f cloud to grasp",
+            (now - frame).toSec() * 1e3, (cloud_arrival_ - frame).toSec() * 1e3,
+            since(stage_arrival_[kRectified], frame).c_str(),
+            since(stage_arrival_[kDisparity], stage_arrival_[kRectified]).c_str(),
+            since(cloud_arrival_, stage_arrival_[kDisparity]).c_str(), (now - cloud_arrival_).toSec() * 1e3);
       } else {
         ROS_WARN_THROTTLE(60.0,
                           "pick_executive: no frame stamped like the cloud arrived on '%s': frame-to-grasp "

@@ -26,6 +26,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <deque>
@@ -88,6 +89,8 @@ class PickExecutive {
   Status moveToNewPregrasp(const geometry_msgs::PoseStamped& pregrasp);
   /// The pregrasp a goal names (TOP, SIDE, GIVEN), or INVALID_GOAL.
   Status pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp);
+  /// pregraspOf's pose alone (fixed, given or AUTO), without the pickup's heading.
+  Status pregraspPose(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp);
   /// AUTO: the head cloud's tabletop clusters (nearest the workspace centre first) minus the given-up ones.
   Status autoPregrasp(geometry_msgs::PoseStamped* pregrasp);
   /// A fresh head cloud in frame_ without the hand's own points (@p cloud) and its tabletop clusters.
@@ -103,8 +106,8 @@ class PickExecutive {
   /// target_region_: @p target's bounds grown by ~target_margin.
   Status targetCluster(const TabletopCluster& target);
   /// Waits (wall time, cloud_timeout) for a cloud on @p topic stamped after @p after; subscribed only meanwhile.
-  /// The wall time the returned cloud arrived goes to cloud_arrival_; for the gripper's `cloud`, the arrival of its
-  /// camera frame (on `image`, the same stamp) to frame_arrival_.
+  /// The wall time the returned cloud arrived goes to cloud_arrival_; for the gripper's `cloud`, the arrivals of its
+  /// stereo chain's stages (the same stamp) to stage_arrival_.
   Status waitCloud(const std::string& topic, const ros::Time& after, sensor_msgs::PointCloud2ConstPtr* cloud);
   /// A pickup: goal checks, then attempt() from the goal's pregrasp and, after a physical miss, up to ~regrasps more
   /// from the missed grasp's pregrasp (phases appended to @p result).
@@ -187,6 +190,13 @@ class PickExecutive {
   /// ... rad; 30 deg, about the friction cone of the pads on the household objects (friction 0.6: atan 0.6 = 31 deg).
   double auto_squeeze_max_angle_ = M_PI / 6;
   bool have_squeeze_axis_ = false;  ///< this pickup's searches are bounded to squeeze along squeeze_axis_
+  /// Ours: rad, the most a side pickup's grasp may turn (about the vertical) from its pregrasp's heading, over all
+  /// its searches: each search turns its own start by up to 45 deg and more, and the local search starts from the
+  /// global one's turn. A hand turned further comes at the object across depth neither look saw (measured on the
+  /// tea box with the soup can before it, grasp_adjust's own 50 deg bound per search in place: 10 obstacle trials of
+  /// 30 ended on grasps turned 59-90 deg in all, every one closed on a corner or on nothing). pi: unbounded.
+  double side_max_turn_ = 50.0 * M_PI / 180.0;
+  double pickup_heading_ = std::numeric_limits<double>::quiet_NaN();  ///< rad, the side pregrasp's; NaN: a top one
   Eigen::Vector3d squeeze_axis_ = Eigen::Vector3d::UnitY();
   TabletopCluster auto_cluster_;  ///< the cluster the last AUTO pregrasp aimed at
   /// AIMED_OBJECT pickups (ours): the aimed-at cluster's bounds grown by this bound the searches' grasp point (the
@@ -248,8 +258,10 @@ class PickExecutive {
   geometry_msgs::PoseStamped last_pose_;  // palm pose of the last move or grasp result (empty frame: unknown)
   ros::Time baseline_after_;              // the last sense()'s move end: pad baseline samples come after it
   ros::WallTime cloud_arrival_;           // when waitCloud's last cloud arrived (for the cloud-to-grasp latency)
-  /// When the gripper camera's frame behind that cloud (same stamp, on `image`) arrived; zero if it was not seen.
-  ros::WallTime frame_arrival_;
+  /// The stereo chain's stages of that cloud (the same stamp): when its camera frame (on `image`), its rectified
+  /// left image (`image_rect`) and its disparity (`disparity`) arrived; zero where one was not seen.
+  enum Stage { kFrame = 0, kRectified, kDisparity, kStages };
+  std::array<ros::WallTime, kStages> stage_arrival_;
   sensor_msgs::PointCloud2ConstPtr topic_cloud_;  // waitCloud's last cloud: a goal names it by stamp (zero-copy)
   bool share_clouds_ = true;   // adjust_grasp finds our clouds by stamp (false once it did not: another input topic)
   ros::WallTime adjust_sent_;  // when adjust() sent its last goal, and that goal's result's search and

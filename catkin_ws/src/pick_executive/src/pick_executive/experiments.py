@@ -599,6 +599,89 @@ def teabox_target_met(successes, trials):
 # ----------------------------------------------------------------------------------------------------------------------
 
 
+# ----------------------------------------------------------------------------------------------------------------------
+# Frame-to-grasp latency (issue target: at most 50 ms from a new gripper frame to the local adjusted grasp)
+# ----------------------------------------------------------------------------------------------------------------------
+
+_NUM = r"(\?|-?[0-9]+(?:\.[0-9]+)?)"
+# The log lines that measure it (pick_executive.cpp after each local grasp, adjust_grasp_server.cpp per goal), each
+# with the names of its numbers in order. A '?' is a stage whose message did not arrive (no number for it).
+LATENCY_LINES = [
+    (re.compile(r"pick_executive: frame to local grasp %s ms \(wall\): %s frame to cloud \(the stereo chain: %s to "
+                r"the rectified image, %s to the disparity, %s to the cloud\), %s cloud to grasp" % ((_NUM,) * 6)),
+     ["frame to local grasp", "frame to cloud (stereo chain)", "frame to rectified image", "rectified to disparity",
+      "disparity to cloud", "cloud to grasp"]),
+    (re.compile(r"pick_executive: cloud to local grasp %s ms \(wall\): %s before the goal, %s preparing, %s "
+                r"searching, %s to the result" % ((_NUM,) * 5)),
+     ["cloud to local grasp", "before the goal", "preparing", "searching", "to the result"]),
+    (re.compile(r"grasp_adjust: goal prepared in %s ms: %s for the cloud, %s tf, %s conversion, %s crop and normals"
+                % ((_NUM,) * 5)),
+     ["goal prepared (global and local goals)", "waiting for the cloud", "waiting for tf",
+      "conversion (hand filter inside)", "crop and normals"]),
+]
+
+
+def latency_samples(lines):
+    """Every latency figure of a stack log, as {measure name: [ms, ...]} in LATENCY_LINES order; lines that do not
+    match are ignored (they are most of the log)."""
+    samples = {}
+    for _, names in LATENCY_LINES:
+        for name in names:
+            samples[name] = []
+    for line in lines:
+        for pattern, names in LATENCY_LINES:
+            m = pattern.search(line)
+            if not m:
+                continue
+            for name, value in zip(names, m.groups()):
+                if value != "?":
+                    samples[name].append(float(value))
+            break
+    return samples
+
+
+def percentile(values, q):
+    """The q-th percentile (0-100) of values by linear interpolation between the closest ranks (numpy's default)."""
+    if not values:
+        raise ValueError("no values")
+    v = sorted(values)
+    pos = (len(v) - 1) * q / 100.0
+    lo = int(math.floor(pos))
+    hi = min(lo + 1, len(v) - 1)
+    return v[lo] + (v[hi] - v[lo]) * (pos - lo)
+
+
+def latency_stats(samples):
+    """{name: {n, median, p90, min, max}} of the measures that have samples (ms, rounded to 0.1)."""
+    stats = {}
+    for name, values in samples.items():
+        if values:
+            stats[name] = {"n": len(values), "median": round(percentile(values, 50), 1),
+                           "p90": round(percentile(values, 90), 1), "min": round(min(values), 1),
+                           "max": round(max(values), 1)}
+    return stats
+
+
+def latency_table(stats, target_ms=50.0):
+    """The markdown of latency_stats (a measure's parts marked \u21b3) with a verdict on the target; '' when nothing
+    was measured."""
+    if not stats:
+        return ""
+    first = {names[0] for _, names in LATENCY_LINES}
+    rows = [[name if name in first else "\u21b3 " + name, s["n"], s["median"], s["p90"], s["min"], s["max"]]
+            for name, s in stats.items()]
+    text = markdown_table(["measure (wall ms)", "n", "median", "p90", "min", "max"], rows,
+                          ["l", "r", "r", "r", "r", "r"])
+    total = stats.get("frame to local grasp")
+    if total:
+        verdict = ("met by every local grasp" if total["max"] <= target_ms else
+                   "met by at least 90 % of the local grasps" if total["p90"] <= target_ms else "not met")
+        text += "\nTarget, at most %.0f ms from a new gripper frame to the local grasp: %s (median %.1f, p90 %.1f, " \
+                "max %.1f ms over %d).\n" % (target_ms, verdict, total["median"], total["p90"], total["max"],
+                                              total["n"])
+    return text
+
+
 def markdown_table(headers, rows, align=None):
     """A GitHub markdown table. align: one of 'l', 'r', 'c' per column (default: left). Cells are str()-ed, '|'
     escaped and newlines flattened so a message cannot break the table."""
