@@ -241,23 +241,36 @@ TEST_F(ActionServerTest, YawWindowBoundsEveryResult) {
 TEST_F(ActionServerTest, TargetRegionBoundsEveryResult) {
   Client client("adjust_grasp", true);
   AdjustGraspGoal g = goal(AdjustGraspGoal::GLOBAL_SEARCH);
+  // The region is the aimed object's bounds (the 5.5 x 5 x 8 cm box, grown by 1.5 cm): the grasp point and most of
+  // the points between the fingers (max_outside_region) must lie in it. The intended pivot (x 0.06) is outside:
+  // every result must have moved into it.
+  g.intended_pose = topGrasp(0.06, 0.0, 0.07);
   g.has_target_region = true;
-  g.target_min.x = 0.015;  // the intended pivot (x 0.01) is outside: every result must have moved into the box
-  g.target_min.y = -0.01;
+  g.target_min.x = -0.0425;
+  g.target_min.y = -0.04;
   g.target_min.z = 0.0;
-  g.target_max.x = 0.03;
-  g.target_max.y = 0.01;
-  g.target_max.z = 0.2;
+  g.target_max.x = 0.0425;
+  g.target_max.y = 0.04;
+  g.target_max.z = 0.095;
   auto r = send(client, g, actionlib::SimpleClientGoalState::SUCCEEDED);
   ASSERT_FALSE(r->grasps.empty());
   for (const auto& c : r->grasps) {
     Eigen::Isometry3d pose;
     tf2::fromMsg(c.pose.pose, pose);
     const Eigen::Vector3d pivot = pose * kPivotG;
-    EXPECT_GE(pivot.x(), 0.015 - 1e-6) << pivot.transpose();
-    EXPECT_LE(pivot.x(), 0.03 + 1e-6) << pivot.transpose();
-    EXPECT_LE(std::abs(pivot.y()), 0.01 + 1e-6) << pivot.transpose();
+    EXPECT_LE(std::abs(pivot.x()), 0.0425 + 1e-6) << pivot.transpose();
+    EXPECT_LE(std::abs(pivot.y()), 0.04 + 1e-6) << pivot.transpose();
+    EXPECT_LE(pivot.z(), 0.095 + 1e-6) << pivot.transpose();
   }
+  // A sliver of the box as the region holds the grasp point but not the points between the fingers: nothing viable,
+  // and the message names the region's rejections.
+  g.target_min.x = 0.015;
+  g.target_max.x = 0.03;
+  g.target_min.y = -0.01;
+  g.target_max.y = 0.01;
+  r = send(client, g, actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(r->error_code, AdjustGraspResult::NO_VIABLE_GRASP);
+  EXPECT_NE(r->error_message.find("max_outside_region"), std::string::npos) << r->error_message;
   // A region with no object: nothing viable, and the message says why.
   g.target_min.x = 0.3;
   g.target_max.x = 0.4;
