@@ -61,7 +61,7 @@ if(CATKIN_ENABLE_TESTING)
   # The whole stack in the simulator: a TOP pickup of the soup can with global search and the reactive grasp.
   add_rostest_gtest(${PROJECT_NAME}_test_sim_pickup test/sim_pickup.test test/test_sim_pickup.cpp)
   target_include_directories(${PROJECT_NAME}_test_sim_pickup SYSTEM PRIVATE ${pr2_sim_bullet_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_test_sim_pickup ${catkin_LIBRARIES})
+  target_link_libraries(${PROJECT_NAME}_test_sim_pickup pick_executive_core ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_sim_pickup ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS}
     ${pr2_sim_bullet_EXPORTED_TARGETS})
   # Several scenes on one stack: SIDE pickup, NOTHING_SEEN from an empty view, clear_table into the bin.

@@ -3,14 +3,17 @@
 // (the executive's own re-plan and regrasp allowed), and the simulator's ground truth (used here only, never
 // by the executive) shows the can lifted by ~lift_height.
 #include <actionlib/client/simple_action_client.h>
+#include <grasp_adjust/gripper_model.h>
 #include <gtest/gtest.h>
 #include <pick_executive/PickupAction.h>
 #include <pr2_sim_bullet/GetObjectPoses.h>
 #include <ros/ros.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <regex>
@@ -50,7 +53,9 @@ class SimPickup : public ::testing::Test {
   /// On a timeout it prints the last phase the feedback named and the simulated time spent: a pickup still busy
   /// (a reactive grasp with many adjustments took 79 s of the 83 s of one on 2026-12-18) reads differently there from
   /// a stalled one.
-  bool send(const pick_executive::PickupGoal& goal, double wall_timeout) {
+  /// @p on_phase, if given, is called (on a spinner thread) with each phase the feedback newly names.
+  bool send(const pick_executive::PickupGoal& goal, double wall_timeout,
+            std::function<void(const std::string&)> on_phase = nullptr) {
     struct Progress {
       std::mutex mutex;
       std::string phase = "none";
@@ -58,10 +63,15 @@ class SimPickup : public ::testing::Test {
     };
     auto progress = std::make_shared<Progress>();  // the spinner's threads write it
     client_.sendGoal(goal, PickupClient::SimpleDoneCallback(), PickupClient::SimpleActiveCallback(),
-                     [progress](const pick_executive::PickupFeedbackConstPtr& fb) {
-                       std::lock_guard<std::mutex> lock(progress->mutex);
-                       progress->phase = fb->phase_name;
-                       ++progress->feedbacks;
+                     [progress, on_phase](const pick_executive::PickupFeedbackConstPtr& fb) {
+                       bool changed;
+                       {
+                         std::lock_guard<std::mutex> lock(progress->mutex);
+                         changed = progress->phase != fb->phase_name;
+                         progress->phase = fb->phase_name;
+                         ++progress->feedbacks;
+                       }
+                       if (changed && on_phase) on_phase(fb->phase_name);
                      });
     const ros::Time sim_start = ros::Time::now();
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_timeout);
@@ -120,7 +130,17 @@ TEST_F(SimPickup, TopPickupWithGlobalSearchAndReactiveGraspLiftsTheCan) {
   ASSERT_TRUE(objectPose("soup_can", &start));
   const ros::WallTime t0 = ros::WallTime::now();
   const ros::Time s0 = ros::Time::now();
-  ASSERT_TRUE(send(goal, 300)) << "no result within 300 s";
+  // Where the can stands as each GRASP phase begins: a missed grasp may push it, and a regrasp then (rightly) aims at
+  // where it went.
+  std::mutex grasp_mutex;
+  std::vector<geometry_msgs::Pose> can_at_grasp;
+  const auto on_phase = [&](const std::string& phase) {
+    geometry_msgs::Pose p;
+    if (phase != "GRASP" || !objectPose("soup_can", &p)) return;
+    std::lock_guard<std::mutex> lock(grasp_mutex);
+    can_at_grasp.push_back(p);
+  };
+  ASSERT_TRUE(send(goal, 300, on_phase)) << "no result within 300 s";
   const double wall = (ros::WallTime::now() - t0).toSec();
   const double sim = (ros::Time::now() - s0).toSec();
   const pick_executive::PickupResultConstPtr r = client_.getResult();
@@ -128,6 +148,10 @@ TEST_F(SimPickup, TopPickupWithGlobalSearchAndReactiveGraspLiftsTheCan) {
   const double rise = end.position.z - start.position.z;
   std::printf("pickup: %s (%d: %s), %.1f s wall, %.1f s simulated, can rose %.4f m (lift %.3f m)\n",
               r->success ? "success" : "failure", r->error_code, r->error_message.c_str(), wall, sim, rise, lift);
+  const geometry_msgs::Pose& g = r->chosen_grasp.pose;
+  std::printf("  grasp at (%+.4f, %+.4f, %+.4f) from the can, orientation (%.3f, %.3f, %.3f, %.3f)\n",
+              g.position.x - start.position.x, g.position.y - start.position.y, g.position.z - start.position.z,
+              g.orientation.x, g.orientation.y, g.orientation.z, g.orientation.w);
   for (size_t i = 0; i < r->phase_names.size() && i < r->phase_times.size(); ++i)
     std::printf("  %-22s %.2f s\n", r->phase_names[i].c_str(), r->phase_times[i]);
   EXPECT_TRUE(r->success) << r->error_message;
@@ -152,10 +176,20 @@ TEST_F(SimPickup, TopPickupWithGlobalSearchAndReactiveGraspLiftsTheCan) {
   const size_t passes = std::count(r->phase_names.begin(), r->phase_names.end(), std::string("GRASP"));
   ASSERT_EQ(r->attempted_grasps.size(), passes);
   EXPECT_EQ(r->attempted_grasps.back().pose.position.x, r->chosen_grasp.pose.position.x);
-  // The chosen grasp's pivot is over the can (within its radius, 3.25 cm).
-  EXPECT_LT(std::hypot(r->chosen_grasp.pose.position.x - start.position.x,
-                       r->chosen_grasp.pose.position.y - start.position.y),
-            0.0325);
+  // The chosen grasp's pivot (the target box centre, ahead of G's origin along the approach) is over the can as it
+  // stood when that grasp began, within its radius (3.25 cm). Against the can's start, a regrasp after a miss that
+  // pushed the can fails (0.0385 m in a CI run of d4afcdb).
+  const grasp_adjust::GripperModel model;
+  const grasp_adjust::Box& target = model.box(grasp_adjust::BoxId::kTarget);
+  const Eigen::Vector3d pivot_g = (0.5 * (target.min + target.max)).cast<double>();
+  const Eigen::Quaterniond q(g.orientation.w, g.orientation.x, g.orientation.y, g.orientation.z);
+  const Eigen::Vector3d pivot = Eigen::Vector3d(g.position.x, g.position.y, g.position.z) + q.normalized() * pivot_g;
+  std::lock_guard<std::mutex> lock(grasp_mutex);
+  ASSERT_EQ(can_at_grasp.size(), passes) << "the can's pose at the start of each GRASP phase";
+  const geometry_msgs::Point& can = can_at_grasp.back().position;
+  std::printf("  pivot at (%+.4f, %+.4f) from the can's axis as the grasp began (the can %.4f m from its start)\n",
+              pivot.x() - can.x, pivot.y() - can.y, std::hypot(can.x - start.position.x, can.y - start.position.y));
+  EXPECT_LT(std::hypot(pivot.x() - can.x, pivot.y() - can.y), 0.0325);
 }
 
 }  // namespace
