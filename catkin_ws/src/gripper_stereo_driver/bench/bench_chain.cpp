@@ -153,6 +153,18 @@ void BM_Ours_Disparity(benchmark::State& state) {
   for (auto _ : state) c.match();
   state.SetItemsProcessed(state.iterations());
 }
+/// The matcher in row bands on state.range(0) threads (DisparityParams::threads; the figures above are one core's).
+void BM_Ours_DisparityBands(benchmark::State& state) {
+  cv::setNumThreads(static_cast<int>(state.range(0)));
+  OurChain c;
+  DisparityParams p = c.matcher.params();
+  p.threads = static_cast<int>(state.range(0));
+  c.matcher.setParams(p);
+  c.rectifyPair(0);
+  for (auto _ : state) c.match();
+  state.SetItemsProcessed(state.iterations());
+  cv::setNumThreads(1);
+}
 void BM_Ours_Cloud(benchmark::State& state) {
   setup();
   OurChain c;
@@ -201,6 +213,7 @@ void BM_StereoImageProc_Cloud(benchmark::State& state) {
 
 BENCHMARK(BM_Ours_Rectify)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Ours_Disparity)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Ours_DisparityBands)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Ours_Cloud)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Ours_Chain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StereoImageProc_Rectify)->Unit(benchmark::kMillisecond);

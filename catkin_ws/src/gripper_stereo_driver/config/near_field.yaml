@@ -10,3 +10,4 @@ texture_threshold: 10
 speckle_size: 100
 speckle_range: 4
 fast_block_matching: true
+threads: 0                   # row bands of the fast matcher in parallel (0: OpenCV's thread count, the cores)

@@ -51,6 +51,7 @@ std::string DisparityParams::validate() const {
   if (speckle_size < 0 || speckle_range < 0) return "speckle_size and speckle_range must be >= 0";
   if (!(P1 >= 0) || !(P2 >= P1)) return "SGBM needs 0 <= P1 <= P2";
   if (disp12MaxDiff < 0) return "disp12MaxDiff must be >= 0";
+  if (threads < 0 || threads > 64) return "threads must be within 0..64 (0: OpenCV's thread count)";
   return "";
 }
 
@@ -145,6 +146,7 @@ struct FastFrame {
   unsigned short* column_costs;   // W x D
   unsigned short* window_costs;   // D scratch (one pixel's costs, for the sub-pixel fit)
   cv::Mat* disparity;             // H x W CV_16S, preset to invalid
+  int row_begin, row_end;         // the output rows of this band, within [window / 2, H - window / 2)
   int min_disparity, range, window, texture_threshold;
   double uniqueness;
 };
@@ -259,9 +261,9 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
   auto rowL = [&](int y) { return f.left_filtered->ptr<uint8_t>(y); };
   auto rowR = [&](int y) { return f.right_reversed->ptr<uint8_t>(y); };
 
-  // Column costs of the first window rows 0 .. w-1.
+  // Column costs of the first output row's window, rows row_begin - h .. row_begin + h.
   std::fill(cc, cc + static_cast<size_t>(W) * D, 0);
-  for (int y = 0; y < w; ++y) {
+  for (int y = f.row_begin - h; y <= f.row_begin + h; ++y) {
     const uint8_t* l = rowL(y);
     const uint8_t* r = rowR(y);
     for (int x = 0; x < W; ++x) {
@@ -277,8 +279,9 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
 
   const int* tex_top = nullptr;
   const int* tex_bottom = nullptr;
-  for (int y = h; y < H - h; ++y) {
-    const bool update = y > h;  // the first output row uses the costs built above
+  (void)H;
+  for (int y = f.row_begin; y < f.row_end; ++y) {
+    const bool update = y > f.row_begin;  // the first output row uses the costs built above
     const uint8_t* l_in = update ? rowL(y + h) : nullptr;
     const uint8_t* l_out = update ? rowL(y - h - 1) : nullptr;
     const uint8_t* r_in = update ? rowR(y + h) : nullptr;
@@ -406,30 +409,69 @@ void DisparityMatcher::computeFast(const cv::Mat& left, const cv::Mat& right, cv
   disparity.setTo(cv::Scalar(invalidValue()));
   if (W < p.correlation_window_size || H < p.correlation_window_size) return;
 
-  prefilterXSobel(left, cap, left_filtered_);
-  cv::Mat right_filtered, flipped;
-  prefilterXSobel(right, cap, right_filtered);
-  cv::flip(right_filtered, flipped, 1);
-  cv::copyMakeBorder(flipped, right_reversed_, 0, 0, 0, p.min_disparity + D + 16, cv::BORDER_CONSTANT, cv::Scalar(cap));
-  cv::Mat texture;
-  cv::absdiff(left_filtered_, cv::Scalar(cap), texture);
-  cv::integral(texture, texture_integral_, CV_32S);
-  column_costs_.resize(static_cast<size_t>(W) * D);
-  window_costs_.resize(static_cast<size_t>(W) * D);
+  // Row bands, each with its own cost scratch, matched in parallel. Every band rebuilds its first window from the
+  // images, so the result is bit for bit the serial one; the rebuild costs `window` rows per band, hence bands of at
+  // least 4 windows.
+  const int h = p.correlation_window_size / 2, rows = H - 2 * h;
+  const int wanted = p.threads > 0 ? p.threads : std::max(1, cv::getNumThreads());
+  const int bands = std::max(1, std::min(wanted, rows / (4 * p.correlation_window_size)));
 
-  FastFrame f;
-  f.left_filtered = &left_filtered_;
-  f.right_reversed = &right_reversed_;
-  f.texture = &texture_integral_;
-  f.column_costs = column_costs_.data();
-  f.window_costs = window_costs_.data();
-  f.disparity = &disparity;
-  f.min_disparity = p.min_disparity;
-  f.range = D;
-  f.window = p.correlation_window_size;
-  f.texture_threshold = p.texture_threshold;
-  f.uniqueness = p.uniqueness_ratio;
-  dispatch<1>(D / 16, f);
+  // The two images' preparation, in parallel too when there are bands (a third of the serial time).
+  auto prepare = [&](int image) {
+    if (image == 0) {
+      prefilterXSobel(left, cap, left_filtered_);
+      cv::absdiff(left_filtered_, cv::Scalar(cap), texture_);
+      cv::integral(texture_, texture_integral_, CV_32S);
+    } else {
+      prefilterXSobel(right, cap, right_filtered_);
+      cv::flip(right_filtered_, right_flipped_, 1);
+      cv::copyMakeBorder(right_flipped_, right_reversed_, 0, 0, 0, p.min_disparity + D + 16, cv::BORDER_CONSTANT,
+                         cv::Scalar(cap));
+    }
+  };
+  if (bands == 1) {
+    prepare(0);
+    prepare(1);
+  } else {
+    cv::parallel_for_(
+        cv::Range(0, 2),
+        [&](const cv::Range& r) {
+          for (int i = r.start; i < r.end; ++i) prepare(i);
+        },
+        2);
+  }
+  if (band_scratch_.size() < static_cast<size_t>(bands)) band_scratch_.resize(bands);
+  for (int b = 0; b < bands; ++b) {
+    band_scratch_[b].column_costs.resize(static_cast<size_t>(W) * D);
+    band_scratch_[b].window_costs.resize(static_cast<size_t>(W) * D);
+  }
+  auto band = [&](int b) {
+    FastFrame f;
+    f.left_filtered = &left_filtered_;
+    f.right_reversed = &right_reversed_;
+    f.texture = &texture_integral_;
+    f.column_costs = band_scratch_[b].column_costs.data();
+    f.window_costs = band_scratch_[b].window_costs.data();
+    f.disparity = &disparity;
+    f.row_begin = h + static_cast<int>(static_cast<long>(rows) * b / bands);
+    f.row_end = h + static_cast<int>(static_cast<long>(rows) * (b + 1) / bands);
+    f.min_disparity = p.min_disparity;
+    f.range = D;
+    f.window = p.correlation_window_size;
+    f.texture_threshold = p.texture_threshold;
+    f.uniqueness = p.uniqueness_ratio;
+    dispatch<1>(D / 16, f);
+  };
+  if (bands == 1) {
+    band(0);
+  } else {
+    cv::parallel_for_(
+        cv::Range(0, bands),
+        [&](const cv::Range& r) {
+          for (int b = r.start; b < r.end; ++b) band(b);
+        },
+        bands);
+  }
 
   if (p.speckle_size > 0)
     cv::filterSpeckles(disparity, invalidValue(), p.speckle_size, p.speckle_range, speckle_buffer_);

@@ -65,6 +65,32 @@ TEST(Disparity, FastPathEqualsTheReferenceExactly) {
   }
 }
 
+TEST(Disparity, RowBandsGiveTheSerialResult) {
+  if (!DisparityMatcher::cpuHasAvx2()) GTEST_SKIP() << "no AVX2: the fast path is off on this CPU";
+  cv::Mat left, right;
+  makePair(cv::Size(320, 240), 20, 37, 3, left, right);
+  DisparityParams p;
+  p.threads = 1;
+  DisparityMatcher serial(p);
+  cv::Mat expected;
+  serial.compute(left, right, expected);
+  ASSERT_GT(cv::countNonZero(expected != serial.invalidValue()), 320 * 240 / 4);
+  const int previous = cv::getNumThreads();
+  cv::setNumThreads(2);  // more bands than threads: a thread takes several
+  for (int threads : {2, 3, 4, 64}) {  // 64: more than the rows allow (bands of at least 4 windows)
+    p.threads = threads;
+    DisparityMatcher banded(p);
+    cv::Mat got;
+    banded.compute(left, right, got);
+    EXPECT_EQ(cv::countNonZero(got != expected), 0) << threads << " threads";
+    banded.compute(left, right, got);  // the scratch kept from the first frame
+    EXPECT_EQ(cv::countNonZero(got != expected), 0) << threads << " threads, second frame";
+  }
+  cv::setNumThreads(previous);
+  p.threads = -1;
+  EXPECT_FALSE(p.validate().empty());
+}
+
 TEST(Disparity, FastPathFindsTheTrueDisparityAndAgreesWithOpenCv) {
   cv::Mat left, right;
   makePair(cv::Size(640, 480), 40, 64, 7, left, right);

@@ -13,6 +13,9 @@ side_standoff: 0.15              # fingertips this far before the workspace cent
 side_max_turn: 0.8727            # rad (50 deg), the most a side pickup's grasp may turn from its pregrasp's heading over all its
                                  # searches (ours: turned further, the hand came at the tea box across depth no look
                                  # saw and closed on a corner or on nothing; 3.1416: unbounded)
+top_squeeze: true                # an AIMED_OBJECT TOP pickup squeezes a box or elongated object across the narrow
+                                 # axis of the head's outline, by the ~auto_squeeze_* rules (ours: the lying tea box
+                                 # was grasped astride a corner, closing 63-72 deg off that axis)
 backoff: 0.10                    # pregrasp = grasp backed off along Gx (design notes section 2)
 
 # --- Motion and grasp ---

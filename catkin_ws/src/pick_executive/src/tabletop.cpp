@@ -159,6 +159,10 @@ ClearPregrasp clearPregraspAbove(const TabletopCluster& cluster, const pcl::Poin
   return best;
 }
 
+bool squeezeAcross(const TabletopCluster& cluster, double min_elongation, double min_fill, double max_width) {
+  return (cluster.length >= min_elongation * cluster.width || cluster.fill >= min_fill) && cluster.width <= max_width;
+}
+
 std::pair<double, double> squeezeYawWindow(const Eigen::Isometry3d& grasp, const Eigen::Vector3d& axis,
                                            double max_angle) {
   const Eigen::Vector3d gy = grasp.linear().col(1);

@@ -275,6 +275,24 @@ TEST(Tabletop, ParamsValidate) {
   EXPECT_FALSE(p.validate().empty());
 }
 
+TEST(Tabletop, SqueezeAcrossElongatedObjectsAndBoxesTheFingersSpan) {
+  const auto outline = [](double width, double length, double fill) {
+    TabletopCluster c;
+    c.width = width;
+    c.length = length;
+    c.fill = fill;
+    return c;
+  };
+  // The pick executive's defaults: 1.5 times longer than wide, 86 % filled, 9 cm opening + 1.5 cm slack.
+  const auto squeeze = [](const TabletopCluster& c) { return squeezeAcross(c, 1.5, 0.86, 0.105); };
+  EXPECT_TRUE(squeeze(outline(0.080, 0.170, 0.95)));   // the lying tea box as the head sees it
+  EXPECT_TRUE(squeeze(outline(0.055, 0.150, 0.70)));   // an eraser, ragged outline: elongated
+  EXPECT_TRUE(squeeze(outline(0.070, 0.080, 0.92)));   // a nearly square box: filled
+  EXPECT_FALSE(squeeze(outline(0.070, 0.072, 0.79)));  // a standing can: pi/4 filled, round
+  EXPECT_FALSE(squeeze(outline(0.120, 0.200, 0.95)));  // wider than the opening: merged or unspannable
+  EXPECT_TRUE(squeeze(outline(0.105, 0.200, 0.95)));   // at the limit
+}
+
 TEST(Tabletop, SqueezeYawWindowKeepsGyNearTheAxisEitherWay) {
   const Eigen::Vector3d axis(std::cos(0.3), std::sin(0.3), 0.0);  // the object's narrow side, 17 deg from world x
   const double max_angle = M_PI / 6;

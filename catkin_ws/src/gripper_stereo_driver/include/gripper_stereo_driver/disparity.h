@@ -37,6 +37,10 @@ struct DisparityParams {
   int disp12MaxDiff = 0;             ///< SGBM left-right check tolerance (px, 0: off)
   /// Ours: for block matching use our AVX2 matcher when the CPU has AVX2 (OpenCV's otherwise).
   bool fast_block_matching = true;
+  /// Ours: row bands the fast path matches in parallel (OpenCV's parallel_for_), the same result as one; 0: OpenCV's
+  /// thread count (cv::getNumThreads, the machine's cores unless set). The matcher is most of the stereo chain's time
+  /// and of the pipeline's frame-to-local-grasp latency (target 50 ms), and a second core is usually free then.
+  int threads = 0;
 
   /// Empty if the parameters are usable, otherwise what is wrong.
   std::string validate() const;
@@ -74,9 +78,13 @@ class DisparityMatcher {
   cv::Ptr<cv::StereoBM> bm_;
   cv::Ptr<cv::StereoSGBM> sgbm_;
   // Scratch of the fast path, kept between frames so a frame allocates nothing.
-  cv::Mat left_filtered_, right_reversed_, texture_integral_;
-  std::vector<unsigned short> column_costs_;
-  std::vector<unsigned short> window_costs_;
+  cv::Mat left_filtered_, right_filtered_, right_flipped_, right_reversed_, texture_, texture_integral_;
+  /// One row band's cost scratch (the fast path's threads).
+  struct BandScratch {
+    std::vector<unsigned short> column_costs;  ///< W x D
+    std::vector<unsigned short> window_costs;  ///< W x D
+  };
+  std::vector<BandScratch> band_scratch_;
   cv::Mat speckle_buffer_;
 };
 

@@ -55,6 +55,7 @@ void StereoDisparity::reconfigure(DisparityConfig& c, uint32_t) {
   p.P2 = c.P2;
   p.disp12MaxDiff = c.disp12MaxDiff;
   p.fast_block_matching = c.fast_block_matching;
+  p.threads = c.threads;
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string error = p.validate();
   if (!error.empty()) {

@@ -111,6 +111,14 @@ ClearPregrasp clearPregraspAbove(const TabletopCluster& cluster, const pcl::Poin
                                  size_t max_points);
 
 /**
+ * @brief True if the head's outline of @p cluster asks for a squeeze across its narrow side (squeezeYawWindow about
+ * TabletopCluster::minor_axis): it is at least @p min_elongation times longer than wide, or a box (its outline fills
+ * at least @p min_fill of its rectangle), and no wider than @p max_width (wider: merged objects, or one the fingers
+ * cannot span whole, whose narrow axis says nothing of the part a grasp can hold).
+ */
+bool squeezeAcross(const TabletopCluster& cluster, double min_elongation, double min_fill, double max_width);
+
+/**
  * @brief The yaw offsets [first, second] (rad, about the world vertical; AdjustGrasp.action's min_yaw and max_yaw)
  * that keep the closing direction Gy of @p grasp within @p max_angle (rad, in [0, pi/2)) of the horizontal line
  * @p axis, either way along it (the gripper is symmetric). Ours: an elongated object squeezed far off its narrow

@@ -173,6 +173,7 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("auto_squeeze_max_angle", auto_squeeze_max_angle_, auto_squeeze_max_angle_);
   pnh_.param("auto_squeeze_fill", auto_squeeze_fill_, auto_squeeze_fill_);
   pnh_.param("auto_squeeze_width_slack", auto_squeeze_width_slack_, auto_squeeze_width_slack_);
+  pnh_.param("top_squeeze", top_squeeze_, top_squeeze_);
   pnh_.param("side_max_turn", side_max_turn_, side_max_turn_);
   if (!(side_max_turn_ > 0 && side_max_turn_ <= M_PI + 1e-4)) {
     ROS_ERROR("pick_executive: ~side_max_turn %g rad outside (0, pi]; back to 50 deg", side_max_turn_);
@@ -717,7 +718,7 @@ void PickExecutive::execute(const PickupGoalConstPtr& goal) {
 }
 
 PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) {
-  have_squeeze_axis_ = false;  // only an AUTO pregrasp knows the object's narrow side
+  have_squeeze_axis_ = false;  // set by an AUTO pregrasp, or by an aimed TOP one (aimTarget)
   pickup_heading_ = std::numeric_limits<double>::quiet_NaN();
   const Status s = pregraspPose(goal, pregrasp);
   if (!s.ok()) return s;
@@ -788,8 +789,7 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
     have_auto_target_ = true;
     // A cluster wider than the opening (beyond the head stereo's widening) is not squeezed across as a whole (two
     // objects merged, or one too wide): its narrow axis says nothing of the part a grasp can hold.
-    have_squeeze_axis_ = (c.length >= auto_squeeze_elongation_ * c.width || c.fill >= auto_squeeze_fill_) &&
-                         c.width <= hand_model_.maxOpening() + auto_squeeze_width_slack_;
+    have_squeeze_axis_ = squeezable(c);
     squeeze_axis_ = clear.pose.linear().col(1);
     ROS_INFO(
         "pick_executive: AUTO: %zu objects on the table; aiming at (%.3f, %.3f, top %.3f), %zu points, %.3f m wide, "
@@ -801,6 +801,11 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
   return {PickupResult::NOTHING_SEEN, "head cloud: " + std::to_string(cloud.size()) + " points, " +
                                           std::to_string(clusters.size()) + " objects on the table" +
                                           (clusters.empty() ? "" : ", all given up after failed pickups")};
+}
+
+bool PickExecutive::squeezable(const TabletopCluster& c) const {
+  return squeezeAcross(c, auto_squeeze_elongation_, auto_squeeze_fill_,
+                       hand_model_.maxOpening() + auto_squeeze_width_slack_);
 }
 
 PickExecutive::Status PickExecutive::headClusters(std::vector<TabletopCluster>* clusters,
@@ -842,6 +847,19 @@ PickExecutive::Status PickExecutive::aimTarget(const PickupGoal& goal, const geo
   if (goal.target == PickupGoal::ANY_OBJECT) return {};
   if (goal.pregrasp == PickupGoal::AUTO) return targetCluster(auto_cluster_);  // the cluster its pregrasp aimed at
   // TOP and SIDE point at the workspace centre; a given pregrasp at its own grasp's fingertips.
+  if (goal.pregrasp == PickupGoal::TOP) {
+    TabletopCluster aimed;
+    const Status s = targetNear(workspace_.centre, &aimed);
+    if (s.ok() && top_squeeze_ && squeezable(aimed)) {
+      have_squeeze_axis_ = true;
+      squeeze_axis_ = Eigen::Vector3d(aimed.minor_axis.x(), aimed.minor_axis.y(), 0.0);
+      ROS_INFO(
+          "pick_executive: TOP: the aimed object, %.3f m wide, %.3f m long, %.0f %% filled, is squeezed across "
+          "(%.2f, %.2f)",
+          aimed.width, aimed.length, 100.0 * aimed.fill, aimed.minor_axis.x(), aimed.minor_axis.y());
+    }
+    return s;
+  }
   if (goal.pregrasp != PickupGoal::GIVEN) return targetNear(workspace_.centre);
   Eigen::Isometry3d pose;
   const Status s = inFrame(pregrasp, PickupResult::INVALID_GOAL, "AIMED_OBJECT: given_pregrasp", &pose);
@@ -865,7 +883,7 @@ PickExecutive::Status PickExecutive::inFrame(const geometry_msgs::PoseStamped& p
   }
 }
 
-PickExecutive::Status PickExecutive::targetNear(const Eigen::Vector2d& aim) {
+PickExecutive::Status PickExecutive::targetNear(const Eigen::Vector2d& aim, TabletopCluster* aimed) {
   have_target_ = false;
   pcl::PointCloud<pcl::PointXYZ> cloud;
   std::vector<TabletopCluster> clusters;
@@ -878,6 +896,7 @@ PickExecutive::Status PickExecutive::targetNear(const Eigen::Vector2d& aim) {
                   clusters.size(), target_max_offset_, aim.x(), aim.y());
     return {PickupResult::NOTHING_SEEN, m};
   }
+  if (aimed) *aimed = clusters[i];
   return targetCluster(clusters[i]);
 }
 

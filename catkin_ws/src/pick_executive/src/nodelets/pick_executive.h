@@ -101,8 +101,11 @@ class PickExecutive {
   /// @p pose in frame_ (tf's latest transform if its frame differs), or @p code with @p what in the message.
   Status inFrame(const geometry_msgs::PoseStamped& pose, int32_t code, const std::string& what,
                  Eigen::Isometry3d* out) const;
-  /// target_region_ from a fresh head cloud's cluster nearest @p aim (x, y in frame_; aimedCluster).
-  Status targetNear(const Eigen::Vector2d& aim);
+  /// target_region_ from a fresh head cloud's cluster nearest @p aim (x, y in frame_; aimedCluster), which goes to
+  /// @p aimed if given.
+  Status targetNear(const Eigen::Vector2d& aim, TabletopCluster* aimed = nullptr);
+  /// squeezeAcross with the ~auto_squeeze_* rules (the opening plus the slack as the widest).
+  bool squeezable(const TabletopCluster& c) const;
   /// target_region_: @p target's bounds grown by ~target_margin.
   Status targetCluster(const TabletopCluster& target);
   /// Waits (wall time, cloud_timeout) for a cloud on @p topic stamped after @p after; subscribed only meanwhile.
@@ -190,6 +193,11 @@ class PickExecutive {
   /// ... rad; 30 deg, about the friction cone of the pads on the household objects (friction 0.6: atan 0.6 = 31 deg).
   double auto_squeeze_max_angle_ = M_PI / 6;
   bool have_squeeze_axis_ = false;  ///< this pickup's searches are bounded to squeeze along squeeze_axis_
+  /// Ours: an AIMED_OBJECT TOP pickup squeezes its object by the same rules, across the narrow axis of the head's
+  /// outline (TabletopCluster::minor_axis). Without it the tea box lying 4-5 cm off the top pregrasp was grasped at an
+  /// end, the fingers closing 63-72 deg off its narrow axis astride a corner, and closed on nothing (3 of 100 top
+  /// trials, 2026-12-22, each twice with the regrasp).
+  bool top_squeeze_ = true;
   /// Ours: rad, the most a side pickup's grasp may turn (about the vertical) from its pregrasp's heading, over all
   /// its searches: each search turns its own start by up to 45 deg and more, and the local search starts from the
   /// global one's turn. A hand turned further comes at the object across depth neither look saw (measured on the
