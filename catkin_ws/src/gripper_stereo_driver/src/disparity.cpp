@@ -247,7 +247,7 @@ __attribute__((target("avx2"))) void subpixelRow(const int32_t* disp, const int3
 template <int NB>
 __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
   constexpr int D = NB * 16;
-  const int W = f.left_filtered->cols, H = f.left_filtered->rows;
+  const int W = f.left_filtered->cols;
   const int w = f.window, h = w / 2, md = f.min_disparity;
   unsigned short* cc = f.column_costs;
   // Lane k of block b holds disparity md + 16 b + k.
@@ -279,7 +279,6 @@ __attribute__((target("avx2"))) void fastRows(const FastFrame& f) {
 
   const int* tex_top = nullptr;
   const int* tex_bottom = nullptr;
-  (void)H;
   for (int y = f.row_begin; y < f.row_end; ++y) {
     const bool update = y > f.row_begin;  // the first output row uses the costs built above
     const uint8_t* l_in = update ? rowL(y + h) : nullptr;
@@ -416,30 +415,15 @@ void DisparityMatcher::computeFast(const cv::Mat& left, const cv::Mat& right, cv
   const int wanted = p.threads > 0 ? p.threads : std::max(1, cv::getNumThreads());
   const int bands = std::max(1, std::min(wanted, rows / (4 * p.correlation_window_size)));
 
-  // The two images' preparation, in parallel too when there are bands (a third of the serial time).
-  auto prepare = [&](int image) {
-    if (image == 0) {
-      prefilterXSobel(left, cap, left_filtered_);
-      cv::absdiff(left_filtered_, cv::Scalar(cap), texture_);
-      cv::integral(texture_, texture_integral_, CV_32S);
-    } else {
-      prefilterXSobel(right, cap, right_filtered_);
-      cv::flip(right_filtered_, right_flipped_, 1);
-      cv::copyMakeBorder(right_flipped_, right_reversed_, 0, 0, 0, p.min_disparity + D + 16, cv::BORDER_CONSTANT,
-                         cv::Scalar(cap));
-    }
-  };
-  if (bands == 1) {
-    prepare(0);
-    prepare(1);
-  } else {
-    cv::parallel_for_(
-        cv::Range(0, 2),
-        [&](const cv::Range& r) {
-          for (int i = r.start; i < r.end; ++i) prepare(i);
-        },
-        2);
-  }
+  // The pre-filtered images (serial: running the two images in parallel gained nothing measurable), into buffers kept
+  // between frames.
+  prefilterXSobel(left, cap, left_filtered_);
+  cv::absdiff(left_filtered_, cv::Scalar(cap), texture_);
+  cv::integral(texture_, texture_integral_, CV_32S);
+  prefilterXSobel(right, cap, right_filtered_);
+  cv::flip(right_filtered_, right_flipped_, 1);
+  cv::copyMakeBorder(right_flipped_, right_reversed_, 0, 0, 0, p.min_disparity + D + 16, cv::BORDER_CONSTANT,
+                     cv::Scalar(cap));
   if (band_scratch_.size() < static_cast<size_t>(bands)) band_scratch_.resize(bands);
   for (int b = 0; b < bands; ++b) {
     band_scratch_[b].column_costs.resize(static_cast<size_t>(W) * D);
