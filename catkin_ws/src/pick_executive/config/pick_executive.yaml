@@ -16,6 +16,8 @@ side_max_turn: 0.8727            # rad (50 deg), the most a side pickup's grasp 
 top_squeeze: true                # an AIMED_OBJECT TOP pickup squeezes a box or elongated object across the narrow
                                  # axis of the head's outline, by the ~auto_squeeze_* rules (ours: the lying tea box
                                  # was grasped astride a corner, closing 63-72 deg off that axis)
+side_squeeze: true               # the same for an AIMED_OBJECT SIDE pickup (ours: behind the soup can the tea box was
+                                 # grasped turned 44-50 deg the other way, closing on a corner or on nothing)
 backoff: 0.10                    # pregrasp = grasp backed off along Gx (design notes section 2)
 
 # --- Motion and grasp ---

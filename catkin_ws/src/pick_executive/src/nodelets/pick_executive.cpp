@@ -174,6 +174,7 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("auto_squeeze_fill", auto_squeeze_fill_, auto_squeeze_fill_);
   pnh_.param("auto_squeeze_width_slack", auto_squeeze_width_slack_, auto_squeeze_width_slack_);
   pnh_.param("top_squeeze", top_squeeze_, top_squeeze_);
+  pnh_.param("side_squeeze", side_squeeze_, side_squeeze_);
   pnh_.param("side_max_turn", side_max_turn_, side_max_turn_);
   if (!(side_max_turn_ > 0 && side_max_turn_ <= M_PI + 1e-4)) {
     ROS_ERROR("pick_executive: ~side_max_turn %g rad outside (0, pi]; back to 50 deg", side_max_turn_);
@@ -847,16 +848,18 @@ PickExecutive::Status PickExecutive::aimTarget(const PickupGoal& goal, const geo
   if (goal.target == PickupGoal::ANY_OBJECT) return {};
   if (goal.pregrasp == PickupGoal::AUTO) return targetCluster(auto_cluster_);  // the cluster its pregrasp aimed at
   // TOP and SIDE point at the workspace centre; a given pregrasp at its own grasp's fingertips.
-  if (goal.pregrasp == PickupGoal::TOP) {
+  if (goal.pregrasp == PickupGoal::TOP || goal.pregrasp == PickupGoal::SIDE) {
     TabletopCluster aimed;
     const Status s = targetNear(workspace_.centre, &aimed);
-    if (s.ok() && top_squeeze_ && squeezable(aimed)) {
+    const bool squeeze = goal.pregrasp == PickupGoal::TOP ? top_squeeze_ : side_squeeze_;
+    if (s.ok() && squeeze && squeezable(aimed)) {
       have_squeeze_axis_ = true;
       squeeze_axis_ = Eigen::Vector3d(aimed.minor_axis.x(), aimed.minor_axis.y(), 0.0);
       ROS_INFO(
-          "pick_executive: TOP: the aimed object, %.3f m wide, %.3f m long, %.0f %% filled, is squeezed across "
+          "pick_executive: %s: the aimed object, %.3f m wide, %.3f m long, %.0f %% filled, is squeezed across "
           "(%.2f, %.2f)",
-          aimed.width, aimed.length, 100.0 * aimed.fill, aimed.minor_axis.x(), aimed.minor_axis.y());
+          goal.pregrasp == PickupGoal::TOP ? "TOP" : "SIDE", aimed.width, aimed.length, 100.0 * aimed.fill,
+          aimed.minor_axis.x(), aimed.minor_axis.y());
     }
     return s;
   }

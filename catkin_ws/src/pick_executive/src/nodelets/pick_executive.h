@@ -198,6 +198,9 @@ class PickExecutive {
   /// end, the fingers closing 63-72 deg off its narrow axis astride a corner, and closed on nothing (3 of 100 top
   /// trials, 2026-12-22, each twice with the regrasp).
   bool top_squeeze_ = true;
+  /// Ours: the same for an AIMED_OBJECT SIDE pickup: behind the soup can the tea box was grasped turned 44-50 deg the
+  /// other way, closing 55-75 deg off its narrow axis (side trials 93/100 without, 97/100 with it, 2026-12-22).
+  bool side_squeeze_ = true;
   /// Ours: rad, the most a side pickup's grasp may turn (about the vertical) from its pregrasp's heading, over all
   /// its searches: each search turns its own start by up to 45 deg and more, and the local search starts from the
   /// global one's turn. A hand turned further comes at the object across depth neither look saw (measured on the
