@@ -21,6 +21,13 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> gridAxes(const Eigen::Isometry3d& in
   return {across, Eigen::Vector3d::UnitZ()};
 }
 
+namespace {
+/// Whether two yaws are one within duplicate_yaw (the turn's wrap folded).
+bool sameYaw(double a, double b, const SearchParams& params) {
+  return std::abs(std::remainder(a - b, 2 * M_PI)) < params.duplicate_yaw;
+}
+}  // namespace
+
 std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, const SearchParams& params,
                                    const std::vector<PoseOffset>& face_starts) {
   std::vector<PoseOffset> out;
@@ -42,9 +49,8 @@ std::vector<PoseOffset> startPoses(SearchMode mode, const PoseFrame& frame, cons
     // A face start outside the yaw window is dropped, not moved to its end: its grid centre belongs to its yaw.
     if (c.yaw < params.min_yaw || c.yaw > params.max_yaw) continue;
     if (mode == SearchMode::kLocal) c.translation.setZero();
-    const bool near = std::any_of(centres.begin(), centres.end(), [&](const PoseOffset& o) {
-      return std::abs(std::remainder(o.yaw - c.yaw, 2 * M_PI)) < params.duplicate_yaw;
-    });
+    const bool near =
+        std::any_of(centres.begin(), centres.end(), [&](const PoseOffset& o) { return sameYaw(o.yaw, c.yaw, params); });
     if (!near) centres.push_back(c);
   }
   if (mode == SearchMode::kLocal) {
@@ -304,8 +310,7 @@ std::pair<double, double> approachYawWindow(const Eigen::Isometry3d& intended, c
 }
 
 bool samePose(const PoseOffset& a, const PoseOffset& b, const SearchParams& params) {
-  return (a.translation - b.translation).norm() < params.duplicate_translation &&
-         std::abs(std::remainder(a.yaw - b.yaw, 2 * M_PI)) < params.duplicate_yaw;
+  return (a.translation - b.translation).norm() < params.duplicate_translation && sameYaw(a.yaw, b.yaw, params);
 }
 
 std::vector<GraspResult> deepCandidates(const std::vector<GraspResult>& coarse, const std::vector<double>& start_yaws,

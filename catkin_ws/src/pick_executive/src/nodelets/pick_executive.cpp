@@ -719,7 +719,7 @@ void PickExecutive::execute(const PickupGoalConstPtr& goal) {
 }
 
 PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) {
-  have_squeeze_axis_ = false;  // set by an AUTO pregrasp, or by an aimed TOP one (aimTarget)
+  have_squeeze_axis_ = false;  // set by an AUTO pregrasp, or by an aimed TOP or SIDE one (aimTarget)
   pickup_heading_ = std::numeric_limits<double>::quiet_NaN();
   const Status s = pregraspPose(goal, pregrasp);
   if (!s.ok()) return s;
