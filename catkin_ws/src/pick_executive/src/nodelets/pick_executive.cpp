@@ -173,6 +173,7 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   pnh_.param("auto_squeeze_max_angle", auto_squeeze_max_angle_, auto_squeeze_max_angle_);
   pnh_.param("auto_squeeze_fill", auto_squeeze_fill_, auto_squeeze_fill_);
   pnh_.param("auto_squeeze_width_slack", auto_squeeze_width_slack_, auto_squeeze_width_slack_);
+  pnh_.param("auto_squeeze_first_angle", auto_squeeze_first_angle_, auto_squeeze_first_angle_);
   pnh_.param("top_squeeze", top_squeeze_, top_squeeze_);
   pnh_.param("side_squeeze", side_squeeze_, side_squeeze_);
   pnh_.param("side_max_turn", side_max_turn_, side_max_turn_);
@@ -184,13 +185,15 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
   if (!tt_error.empty() || half.size() != 2 || !(auto_depth_ >= 0) || auto_give_up_ < 1 ||
       !(auto_clearance_ >= 0 && auto_clearance_ < 0.1) || auto_clearance_points_ < 0 ||
       !(auto_squeeze_elongation_ >= 1) || !(auto_squeeze_max_angle_ > 0 && auto_squeeze_max_angle_ < M_PI / 2) ||
-      !(auto_squeeze_fill_ > 0) || !(auto_squeeze_width_slack_ >= 0 && auto_squeeze_width_slack_ < 0.05)) {
+      !(auto_squeeze_fill_ > 0) || !(auto_squeeze_width_slack_ >= 0 && auto_squeeze_width_slack_ < 0.05) ||
+      !(auto_squeeze_first_angle_ > 0 && auto_squeeze_first_angle_ <= auto_squeeze_max_angle_)) {
     ROS_ERROR("pick_executive: %s; AUTO parameters back to their defaults",
               tt_error.empty() ? "~auto_region_half_size needs 2 values, ~auto_grasp_depth >= 0, ~auto_give_up >= 1, "
                                  "~auto_clearance in [0, 0.1) m, ~auto_clearance_points >= 0, "
                                  "~auto_squeeze_elongation >= 1 (inf: never bounded), "
                                  "~auto_squeeze_max_angle in (0, pi/2) rad, ~auto_squeeze_fill > 0 (above 1: "
-                                 "never), ~auto_squeeze_width_slack in [0, 0.05) m"
+                                 "never), ~auto_squeeze_width_slack in [0, 0.05) m, ~auto_squeeze_first_angle in "
+                                 "(0, ~auto_squeeze_max_angle] rad"
                                : tt_error.c_str());
     tabletop_ = TabletopParams();
     auto_depth_ = 0.03;
@@ -201,6 +204,7 @@ PickExecutive::PickExecutive(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh),
     auto_squeeze_max_angle_ = M_PI / 6;
     auto_squeeze_fill_ = 0.86;
     auto_squeeze_width_slack_ = 0.015;
+    auto_squeeze_first_angle_ = 10.0 * M_PI / 180;
   }
   // AIMED_OBJECT targets.
   pnh_.param("target_margin", target_margin_, target_margin_);
@@ -544,7 +548,7 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   goal.table_height = workspace_.table_height;
   goal.max_results = 5;
   const std::string what = mode == grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH ? "GLOBAL_SEARCH" : "LOCAL_SEARCH";
-  // An elongated AUTO target is squeezed across its narrow side (squeezeYawWindow): the search stays within the
+  // An elongated AUTO target is squeezed across its narrow side (squeezeYawWindow): the search stays within an
   // angle of it, and only if nothing viable lies there does it run unbounded (the grasp it finds may still hold).
   // A side pickup's searches keep the grasp within side_max_turn of the pregrasp's heading (turnYawWindow), whatever
   // else bounds them.
@@ -552,38 +556,45 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   const bool turn_bound = in_frame && std::isfinite(pickup_heading_) && side_max_turn_ < M_PI;
   const auto turn =
       turn_bound ? turnYawWindow(fromMsg(intended.pose), pickup_heading_, side_max_turn_) : std::make_pair(-M_PI, M_PI);
-  goal.limit_yaw = (have_squeeze_axis_ && in_frame) || turn_bound;
-  bool squeezed = false;
-  if (goal.limit_yaw) {
-    auto window = turn;
-    if (have_squeeze_axis_ && in_frame) {
-      const auto squeeze = squeezeYawWindow(fromMsg(intended.pose), squeeze_axis_, auto_squeeze_max_angle_);
-      // Both bounds where they overlap; where they do not, the turn's (a squeeze the turn forbids cannot be had).
-      if (std::max(squeeze.first, turn.first) <= std::min(squeeze.second, turn.second)) {
-        window = {std::max(squeeze.first, turn.first), std::min(squeeze.second, turn.second)};
-        squeezed = true;
-      }
-    }
-    goal.min_yaw = window.first;
-    goal.max_yaw = window.second;
+  // The squeeze's half angles, narrowest first: the squarest grasps first (where the outline's axis can be trusted
+  // with it), then the friction cone's; unbounded (within the turn bound) only when no window holds a viable grasp.
+  std::vector<double> angles;
+  if (have_squeeze_axis_ && in_frame) {
+    if (squeeze_first_ && auto_squeeze_first_angle_ < auto_squeeze_max_angle_ - 1e-9)
+      angles.push_back(auto_squeeze_first_angle_);
+    angles.push_back(auto_squeeze_max_angle_);
   }
-  adjust_sent_ = ros::WallTime::now();
-  adjust_client_->sendGoal(goal);
-  Status s = waitDone(*adjust_client_, "adjust_grasp " + what, adjust_timeout_, PickupResult::NO_VIABLE_GRASP);
-  if (!s.ok()) return s;
-  auto r = adjust_client_->getResult();
   using AR = grasp_adjust::AdjustGraspResult;
-  if (squeezed && r->error_code == AR::NO_VIABLE_GRASP) {
-    ROS_INFO("pick_executive: %s: no viable grasp within %.0f deg of the object's narrow axis (%s); searching %s",
-             what.c_str(), auto_squeeze_max_angle_ * 180.0 / M_PI, r->error_message.c_str(),
-             turn_bound ? "within the side pickup's turn" : "unbounded");
+  grasp_adjust::AdjustGraspResultConstPtr r;
+  Status s;
+  const bool global = mode == grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH;
+  const size_t first = global || angles.empty() ? 0 : std::min(squeeze_stage_, angles.size() - 1);
+  for (size_t stage = first; stage <= angles.size(); ++stage) {
     goal.limit_yaw = turn_bound;
     goal.min_yaw = turn.first;
     goal.max_yaw = turn.second;
+    if (stage < angles.size()) {
+      const auto squeeze = squeezeYawWindow(fromMsg(intended.pose), squeeze_axis_, angles[stage]);
+      // Both bounds where they overlap; where they do not, the turn's alone (a squeeze the turn forbids cannot be
+      // had).
+      if (std::max(squeeze.first, turn.first) > std::min(squeeze.second, turn.second)) continue;
+      goal.limit_yaw = true;
+      goal.min_yaw = std::max(squeeze.first, turn.first);
+      goal.max_yaw = std::min(squeeze.second, turn.second);
+    }
+    adjust_sent_ = ros::WallTime::now();
     adjust_client_->sendGoal(goal);
     s = waitDone(*adjust_client_, "adjust_grasp " + what, adjust_timeout_, PickupResult::NO_VIABLE_GRASP);
     if (!s.ok()) return s;
     r = adjust_client_->getResult();
+    if (global) squeeze_stage_ = stage;
+    if (stage == angles.size() || r->error_code != AR::NO_VIABLE_GRASP) break;
+    const std::string next = stage + 1 < angles.size()
+                                 ? "within " + std::to_string(std::lround(angles[stage + 1] * 180.0 / M_PI)) + " deg"
+                             : turn_bound ? "within the side pickup's turn"
+                                          : "unbounded";
+    ROS_INFO("pick_executive: %s: no viable grasp within %.0f deg of the object's narrow axis (%s); searching %s",
+             what.c_str(), angles[stage] * 180.0 / M_PI, r->error_message.c_str(), next.c_str());
   }
   if (by_stamp && r->error_code == grasp_adjust::AdjustGraspResult::NO_CLOUD) {
     ROS_WARN("pick_executive: adjust_grasp does not receive our cloud topic (%s); sending whole clouds from now on",
@@ -720,6 +731,7 @@ void PickExecutive::execute(const PickupGoalConstPtr& goal) {
 
 PickExecutive::Status PickExecutive::pregraspOf(const PickupGoal& goal, geometry_msgs::PoseStamped* pregrasp) {
   have_squeeze_axis_ = false;  // set by an AUTO pregrasp, or by an aimed TOP or SIDE one (aimTarget)
+  squeeze_stage_ = 0;          // set by this pickup's global search, if it has one
   pickup_heading_ = std::numeric_limits<double>::quiet_NaN();
   const Status s = pregraspPose(goal, pregrasp);
   if (!s.ok()) return s;
@@ -791,6 +803,7 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
     // A cluster wider than the opening (beyond the head stereo's widening) is not squeezed across as a whole (two
     // objects merged, or one too wide): its narrow axis says nothing of the part a grasp can hold.
     have_squeeze_axis_ = squeezable(c);
+    squeeze_first_ = c.fill >= auto_squeeze_fill_;
     squeeze_axis_ = clear.pose.linear().col(1);
     ROS_INFO(
         "pick_executive: AUTO: %zu objects on the table; aiming at (%.3f, %.3f, top %.3f), %zu points, %.3f m wide, "
@@ -854,6 +867,7 @@ PickExecutive::Status PickExecutive::aimTarget(const PickupGoal& goal, const geo
     const bool squeeze = goal.pregrasp == PickupGoal::TOP ? top_squeeze_ : side_squeeze_;
     if (s.ok() && squeeze && squeezable(aimed)) {
       have_squeeze_axis_ = true;
+      squeeze_first_ = aimed.fill >= auto_squeeze_fill_;
       squeeze_axis_ = Eigen::Vector3d(aimed.minor_axis.x(), aimed.minor_axis.y(), 0.0);
       ROS_INFO(
           "pick_executive: %s: the aimed object, %.3f m wide, %.3f m long, %.0f %% filled, is squeezed across "

@@ -192,7 +192,19 @@ class PickExecutive {
   double auto_squeeze_width_slack_ = 0.015;
   /// ... rad; 30 deg, about the friction cone of the pads on the household objects (friction 0.6: atan 0.6 = 31 deg).
   double auto_squeeze_max_angle_ = M_PI / 6;
-  bool have_squeeze_axis_ = false;  ///< this pickup's searches are bounded to squeeze along squeeze_axis_
+  /// ... rad, but within this first (10 deg; see squeeze_first_), and only when nothing viable lies there within
+  /// max_angle. Ours: on the generated piles boxes and lying cylinders were held by 17 of 17 grasps within 10 deg of
+  /// their narrow axis, by 9 of 26 at 10-30 deg (ground truth poses; 2026-12-17..22 runs).
+  double auto_squeeze_first_angle_ = 10.0 * M_PI / 180;
+  bool have_squeeze_axis_ = false;  ///< this pickup's searches are bounded to squeeze along squeeze_axis_ ...
+  /// ... and look within auto_squeeze_first_angle_ first: the outline fills at least auto_squeeze_fill_ of its
+  /// rectangle, so its axis is the object's (a ragged one can be far off: the lying tea box seen 58 % filled came
+  /// out 30 deg off its narrow axis, and the 10 deg window kept the grasps there).
+  bool squeeze_first_ = false;
+  /// The squeeze window (index into adjust()'s windows, narrowest first) the last global search found its grasp in:
+  /// the local search after it starts there. A narrower window the first look had nothing viable in is not searched
+  /// again on the closer one: a second search there would add to the frame-to-grasp time.
+  size_t squeeze_stage_ = 0;
   /// Ours: an AIMED_OBJECT TOP pickup squeezes its object by the same rules, across the narrow axis of the head's
   /// outline (TabletopCluster::minor_axis). Without it the tea box lying 4-5 cm off the top pregrasp was grasped at an
   /// end, the fingers closing 63-72 deg off its narrow axis astride a corner, and closed on nothing (3 of 100 top
