@@ -547,17 +547,18 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   goal.has_table = true;
   goal.table_height = workspace_.table_height;
   goal.max_results = 5;
-  const std::string what = mode == grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH ? "GLOBAL_SEARCH" : "LOCAL_SEARCH";
-  // An elongated AUTO target is squeezed across its narrow side (squeezeYawWindow): the search stays within an
-  // angle of it, and only if nothing viable lies there does it run unbounded (the grasp it finds may still hold).
+  const bool global = mode == grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH;
+  const std::string what = global ? "GLOBAL_SEARCH" : "LOCAL_SEARCH";
   // A side pickup's searches keep the grasp within side_max_turn of the pregrasp's heading (turnYawWindow), whatever
   // else bounds them.
   const bool in_frame = intended.header.frame_id == frame_;
   const bool turn_bound = in_frame && std::isfinite(pickup_heading_) && side_max_turn_ < M_PI;
   const auto turn =
       turn_bound ? turnYawWindow(fromMsg(intended.pose), pickup_heading_, side_max_turn_) : std::make_pair(-M_PI, M_PI);
-  // The squeeze's half angles, narrowest first: the squarest grasps first (where the outline's axis can be trusted
-  // with it), then the friction cone's; unbounded (within the turn bound) only when no window holds a viable grasp.
+  // An elongated or box-like target is squeezed across its narrow side (squeezeYawWindow): the search stays within
+  // a half angle of it, narrowest first: the squarest grasps (where the outline's axis can be trusted with them),
+  // then the friction cone's; unbounded (within the turn bound) only when no window holds a viable grasp (the grasp
+  // found then may still hold).
   std::vector<double> angles;
   if (have_squeeze_axis_ && in_frame) {
     if (squeeze_first_ && auto_squeeze_first_angle_ < auto_squeeze_max_angle_ - 1e-9)
@@ -567,7 +568,6 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   using AR = grasp_adjust::AdjustGraspResult;
   grasp_adjust::AdjustGraspResultConstPtr r;
   Status s;
-  const bool global = mode == grasp_adjust::AdjustGraspGoal::GLOBAL_SEARCH;
   const size_t first = global || angles.empty() ? 0 : std::min(squeeze_stage_, angles.size() - 1);
   for (size_t stage = first; stage <= angles.size(); ++stage) {
     goal.limit_yaw = turn_bound;
