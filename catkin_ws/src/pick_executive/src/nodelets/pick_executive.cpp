@@ -552,9 +552,10 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
   // A side pickup's searches keep the grasp within side_max_turn of the pregrasp's heading (turnYawWindow), whatever
   // else bounds them.
   const bool in_frame = intended.header.frame_id == frame_;
+  const Eigen::Isometry3d intended_pose = fromMsg(intended.pose);
   const bool turn_bound = in_frame && std::isfinite(pickup_heading_) && side_max_turn_ < M_PI;
   const auto turn =
-      turn_bound ? turnYawWindow(fromMsg(intended.pose), pickup_heading_, side_max_turn_) : std::make_pair(-M_PI, M_PI);
+      turn_bound ? turnYawWindow(intended_pose, pickup_heading_, side_max_turn_) : std::make_pair(-M_PI, M_PI);
   // An elongated or box-like target is squeezed across its narrow side (squeezeYawWindow): the search stays within
   // a half angle of it, narrowest first: the squarest grasps (where the outline's axis can be trusted with them),
   // then the friction cone's; unbounded (within the turn bound) only when no window holds a viable grasp (the grasp
@@ -574,7 +575,7 @@ PickExecutive::Status PickExecutive::adjust(uint8_t mode, const geometry_msgs::P
     goal.min_yaw = turn.first;
     goal.max_yaw = turn.second;
     if (stage < angles.size()) {
-      const auto squeeze = squeezeYawWindow(fromMsg(intended.pose), squeeze_axis_, angles[stage]);
+      const auto squeeze = squeezeYawWindow(intended_pose, squeeze_axis_, angles[stage]);
       // Both bounds where they overlap; where they do not, the turn's alone (a squeeze the turn forbids cannot be
       // had).
       if (std::max(squeeze.first, turn.first) > std::min(squeeze.second, turn.second)) continue;
@@ -802,9 +803,7 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
     have_auto_target_ = true;
     // A cluster wider than the opening (beyond the head stereo's widening) is not squeezed across as a whole (two
     // objects merged, or one too wide): its narrow axis says nothing of the part a grasp can hold.
-    have_squeeze_axis_ = squeezable(c);
-    squeeze_first_ = c.fill >= auto_squeeze_fill_;
-    squeeze_axis_ = clear.pose.linear().col(1);
+    if (squeezable(c)) squeezeAlong(c, clear.pose.linear().col(1));
     ROS_INFO(
         "pick_executive: AUTO: %zu objects on the table; aiming at (%.3f, %.3f, top %.3f), %zu points, %.3f m wide, "
         "%.3f m long, %.0f %% filled%s",
@@ -820,6 +819,12 @@ PickExecutive::Status PickExecutive::autoPregrasp(geometry_msgs::PoseStamped* pr
 bool PickExecutive::squeezable(const TabletopCluster& c) const {
   return squeezeAcross(c, auto_squeeze_elongation_, auto_squeeze_fill_,
                        hand_model_.maxOpening() + auto_squeeze_width_slack_);
+}
+
+void PickExecutive::squeezeAlong(const TabletopCluster& c, const Eigen::Vector3d& axis) {
+  have_squeeze_axis_ = true;
+  squeeze_first_ = c.fill >= auto_squeeze_fill_;
+  squeeze_axis_ = axis;
 }
 
 PickExecutive::Status PickExecutive::headClusters(std::vector<TabletopCluster>* clusters,
@@ -866,9 +871,7 @@ PickExecutive::Status PickExecutive::aimTarget(const PickupGoal& goal, const geo
     const Status s = targetNear(workspace_.centre, &aimed);
     const bool squeeze = goal.pregrasp == PickupGoal::TOP ? top_squeeze_ : side_squeeze_;
     if (s.ok() && squeeze && squeezable(aimed)) {
-      have_squeeze_axis_ = true;
-      squeeze_first_ = aimed.fill >= auto_squeeze_fill_;
-      squeeze_axis_ = Eigen::Vector3d(aimed.minor_axis.x(), aimed.minor_axis.y(), 0.0);
+      squeezeAlong(aimed, Eigen::Vector3d(aimed.minor_axis.x(), aimed.minor_axis.y(), 0.0));
       ROS_INFO(
           "pick_executive: %s: the aimed object, %.3f m wide, %.3f m long, %.0f %% filled, is squeezed across "
           "(%.2f, %.2f)",

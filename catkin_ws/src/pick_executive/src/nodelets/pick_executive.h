@@ -106,6 +106,9 @@ class PickExecutive {
   Status targetNear(const Eigen::Vector2d& aim, TabletopCluster* aimed = nullptr);
   /// squeezeAcross with the ~auto_squeeze_* rules (the opening plus the slack as the widest).
   bool squeezable(const TabletopCluster& c) const;
+  /// Bounds this pickup's searches to squeeze @p c across @p axis (horizontal), the narrowest window first if its
+  /// outline can be trusted with it (squeeze_first_).
+  void squeezeAlong(const TabletopCluster& c, const Eigen::Vector3d& axis);
   /// target_region_: @p target's bounds grown by ~target_margin.
   Status targetCluster(const TabletopCluster& target);
   /// Waits (wall time, cloud_timeout) for a cloud on @p topic stamped after @p after; subscribed only meanwhile.
