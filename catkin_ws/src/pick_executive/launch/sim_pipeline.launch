@@ -22,13 +22,10 @@
 
   <arg name="friction_anchors" default="true"
        doc="the simulator's friction anchors on the fingertip pads (pr2_sim_bullet README, Physics); false to compare"/>
-  <arg name="pad_clipping" default="false"
-       doc="the simulator's polyhedral features on the hand's boxes (pr2_sim_bullet README, Physics); true to compare"/>
 
   <include file="$(find pr2_sim_bullet)/launch/sim.launch">
     <arg name="scene" value="$(arg scene)"/>
     <arg name="friction_anchors" value="$(arg friction_anchors)"/>
-    <arg name="pad_clipping" value="$(arg pad_clipping)"/>
     <arg name="manager" value="sim_manager"/>
     <arg name="camera_rate" value="$(arg camera_rate)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>

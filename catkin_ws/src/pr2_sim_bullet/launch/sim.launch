@@ -15,8 +15,6 @@
        doc="m, fingertips above the table at the hand's start (the paper's top pregrasp); higher for tall objects"/>
   <arg name="friction_anchors" default="true"
        doc="Bullet friction anchors on the fingertip pads (held objects do not creep down them); false to compare"/>
-  <arg name="pad_clipping" default="false"
-       doc="polyhedral features on the hand's boxes: the pads clip against the objects' hulls (README, Physics)"/>
   <param name="/use_sim_time" value="true"/>
   <!-- 8 worker threads: the whole stack can share this manager, and the actions' clients block threads while they
        wait; with the default 4 the simulator's own services could starve. -->
@@ -34,6 +32,5 @@
     <param name="canvas_scale" value="$(arg canvas_scale)"/>
     <param name="home_clearance" value="$(arg home_clearance)"/>
     <param name="friction_anchors" value="$(arg friction_anchors)"/>
-    <param name="pad_clipping" value="$(arg pad_clipping)"/>
   </node>
 </launch>

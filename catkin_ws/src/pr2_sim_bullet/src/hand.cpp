@@ -90,16 +90,6 @@ void Hand::makeBody(Body& b, const LinkDescription& link, double mass, const btV
   b.shape = std::make_unique<btCompoundShape>();
   for (const ShapePart& part : link.collision) {
     b.parts.push_back(makeShape(part.shape, part.size));
-    // Bullet clips polygon against polygon only when both shapes have polyhedral features; without them on the
-    // hand's boxes a pad meets an object's hull (the cylinders' prisms, the meshes' hulls) through GJK alone, with
-    // the normal of whichever facet is nearest, tilted up to 20 deg along the pad, which pushes a squeezed lying
-    // cylinder out along the pad. Measured with a lying 5 cm bottle and 6.5 cm cans squeezed at 50 N from the top (45
-    // grasps each over 1.6 cm of depth and 0.4 rad of yaw): held through a 10 cm lift and a 30 cm carry 7-11 times
-    // without the features, 21-35 times with them. Box-box pairs keep Bullet's box-box detector either way.
-    if (params_.pad_clipping) {
-      if (auto* poly = dynamic_cast<btPolyhedralConvexShape*>(b.parts.back().get()))
-        poly->initializePolyhedralFeatures();
-    }
     b.shape->addChildShape(toBullet(part.origin), b.parts.back().get());
   }
   btVector3 local_inertia(0, 0, 0);

@@ -254,53 +254,6 @@ objects:
   EXPECT_GT(w.objectPose("milk_carton").translation().z(), 0.95) << "the carton fell";
 }
 
-TEST(Hand, PadsSqueezeALyingCylinderAlongTheirNormal) {
-  // The piles' vitamin bottle (5 cm, 150 g) lying on the table, grasped from the top across its axis as the pick
-  // executive does and squeezed at 50 N. With HandParams::pad_clipping every contact pushes along the pad's normal
-  // (tip frame y): the pads clip against the prism's faces. Through GJK alone (without it) the normals come out tilted
-  // by up to 22 deg along the pad (x), which pushes the bottle down out of the grasp.
-  const char* scene = R"(
-table: {height: 0.75, centre: [0.6, 0.0], size: [1.2, 0.8]}
-objects:
-  - name: vitamin_bottle
-    shape: cylinder
-    size: {diameter: 0.05, height: 0.09}
-    mass: 0.15
-    friction: 0.6
-    pose: {xyz: [0.70, 0.11, 0.775], rpy: [1.5708, -0.6869, 1.5655]}
-)";
-  for (const double yaw : {-0.1, 0.0, 0.1}) {
-    SCOPED_TRACE("yaw " + std::to_string(yaw));
-    // Gx down, Gy (closing) across the bottle, which lies along world x; the fingertips 1 cm above the table.
-    const Eigen::Isometry3d grasp = Eigen::Translation3d(0.71, 0.113, 0.75 + 0.01 + 0.186) *
-                                    Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY());
-    HandParams clipping;
-    clipping.pad_clipping = true;
-    World w(WorldParams(), clipping);
-    w.setGripper(loadGripperUrdf(kGripperUrdf), Eigen::Translation3d(0, 0, 0.1) * grasp);
-    w.load(parseScene(scene, "test.yaml"));
-    w.startMove(grasp, 0.1, true);
-    runMove(w, 5.0);
-    w.commandFingers(0.0, 20);
-    runFor(w, 2.0);
-    w.commandFingers(0.0, 50);
-    runFor(w, 1.0);
-    ASSERT_NEAR(w.fingerStatus().gap, 0.047, 0.003) << "closed on the bottle";
-    int touching = 0;
-    for (int k = 0; k < 24; ++k) {  // 0.1 s of steps: every contact of each
-      w.step();
-      for (const FingertipContact& c : w.fingertipContacts()) {
-        if (c.body != "vitamin_bottle") continue;
-        ++touching;
-        EXPECT_GT(std::abs(c.normal.y()), std::cos(3.0 * M_PI / 180))
-            << "finger " << c.finger << " normal " << c.normal.transpose();
-      }
-    }
-    EXPECT_GT(touching, 2 * 24) << "both pads touch the bottle";
-  }
-}
-
 TEST(Hand, PushingACanHighTipsItOver) {
   auto world = gripperWorld(kCanScene, palmAt(0.30, 0.0, 0.84));
   World& w = *world;

@@ -61,11 +61,8 @@ struct HandParams {
   double pad_damping = 200.0;           ///< N s/m of the pads' contact
   double pad_spinning_friction = 0.01;  ///< m: torsional friction of the soft pads (torque = this * normal force)
   bool friction_anchors = true;         ///< keep the pads' contact points while they stick (Bullet friction anchors)
-  /// Polyhedral features on the hand's boxes, so that a pad clips against an object's hull (prism, mesh hull) instead
-  /// of meeting it through GJK alone; off by default until the experiments are re-run with it (README, "Physics")
-  bool pad_clipping = false;
-  double finger_gain = 10.0;      ///< 1/s: finger speed = gain * position error, up to the joint's velocity limit
-  double coupling_gain = 40.0;    ///< 1/s: the right finger follows the left one's position at this rate ...
+  double finger_gain = 10.0;            ///< 1/s: finger speed = gain * position error, up to the joint's velocity limit
+  double coupling_gain = 40.0;          ///< 1/s: the right finger follows the left one's position at this rate ...
   double coupling_force = 300.0;  ///< N ... with this force: the coupling of the real fingers, stiff against side loads
   double stall_speed = 0.005;     ///< m/s: a gripper short of its target is stalled when its mean speed over ...
   double stall_time = 0.1;        ///< s ... this long stays below stall_speed for as long again

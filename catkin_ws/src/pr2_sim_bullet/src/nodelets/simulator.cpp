@@ -129,9 +129,6 @@ Simulator::Simulator(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   // Bullet friction anchors on the fingertip pads (on by default): without them a heavy object held off its centre
   // creeps down the pads during a carry (README, "Physics"). A parameter so that experiments can compare both.
   pnh_.param("friction_anchors", hand.friction_anchors, hand.friction_anchors);
-  // Polyhedral features on the hand's boxes (off by default): the pads clip against the objects' hulls (README,
-  // "Physics"); a parameter until the experiments have been re-run with it.
-  pnh_.param("pad_clipping", hand.pad_clipping, hand.pad_clipping);
   world_ = std::make_unique<World>(WorldParams(), hand);
   try {
     scene_ = loadSceneFile(scene_path);
