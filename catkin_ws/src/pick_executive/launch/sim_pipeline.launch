@@ -22,10 +22,13 @@
 
   <arg name="friction_anchors" default="true"
        doc="the simulator's friction anchors on the fingertip pads (pr2_sim_bullet README, Physics); false to compare"/>
+  <arg name="friction_directions" default="2"
+       doc="the simulator's friction rows per contact point (pr2_sim_bullet README, Physics); 1 to compare"/>
 
   <include file="$(find pr2_sim_bullet)/launch/sim.launch">
     <arg name="scene" value="$(arg scene)"/>
     <arg name="friction_anchors" value="$(arg friction_anchors)"/>
+    <arg name="friction_directions" value="$(arg friction_directions)"/>
     <arg name="manager" value="sim_manager"/>
     <arg name="camera_rate" value="$(arg camera_rate)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>

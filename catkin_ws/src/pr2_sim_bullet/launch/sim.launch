@@ -15,6 +15,8 @@
        doc="m, fingertips above the table at the hand's start (the paper's top pregrasp); higher for tall objects"/>
   <arg name="friction_anchors" default="true"
        doc="Bullet friction anchors on the fingertip pads (held objects do not creep down them); false to compare"/>
+  <arg name="friction_directions" default="2"
+       doc="friction rows per contact point: 2, or 1 (Bullet's default, held cylinders roll out) to compare"/>
   <param name="/use_sim_time" value="true"/>
   <!-- 8 worker threads: the whole stack can share this manager, and the actions' clients block threads while they
        wait; with the default 4 the simulator's own services could starve. -->
@@ -32,5 +34,6 @@
     <param name="canvas_scale" value="$(arg canvas_scale)"/>
     <param name="home_clearance" value="$(arg home_clearance)"/>
     <param name="friction_anchors" value="$(arg friction_anchors)"/>
+    <param name="friction_directions" value="$(arg friction_directions)"/>
   </node>
 </launch>

@@ -128,7 +128,18 @@ SceneDescription generatePile(uint32_t seed, const GeneratorParams& p) {
         placed.pose = world.objectPose(placed.name);
         all_in = all_in && inRegion(placed.pose);
       }
-      if (all_in) {
+      if (!all_in) continue;
+      // The scene is loaded from these poses, without the velocities and contacts they settled with: a can resting
+      // against a box can start rolling again from them. Loaded afresh it must stay within 1 cm for as long again.
+      trial.settle_time = 0.0;
+      world.load(trial);
+      world.step(static_cast<int>(std::ceil(p.pile_settle_time / world.params().time_step)));
+      bool still = true;
+      for (const ObjectDescription& placed : trial.objects) {
+        const Eigen::Isometry3d now = world.objectPose(placed.name);
+        still = still && inRegion(now) && (now.translation() - placed.pose.translation()).norm() < 0.01;
+      }
+      if (still) {
         scene = trial;
         break;
       }

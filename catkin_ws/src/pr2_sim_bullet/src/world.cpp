@@ -332,6 +332,10 @@ void requirePositive(double v, const char* name) {
 World::World(const WorldParams& params, const HandParams& hand) : params_(params), hand_params_(hand) {
   requirePositive(params.time_step, "WorldParams::time_step");
   requirePositive(params.solver_iterations, "WorldParams::solver_iterations");
+  if (params.friction_directions != 1 && params.friction_directions != 2) {
+    throw std::invalid_argument("WorldParams::friction_directions must be 1 or 2, not " +
+                                std::to_string(params.friction_directions));
+  }
   requirePositive(params.table_thickness, "WorldParams::table_thickness");
   for (const auto& [v, name] :
        std::initializer_list<std::pair<double, const char*>>{{hand.arm_mass, "arm_mass"},
@@ -365,6 +369,12 @@ void World::load(const SceneDescription& scene) {
   auto next = std::make_unique<Impl>();
   next->world.setGravity(btVector3(0, 0, -params_.gravity));
   next->world.getSolverInfo().m_numIterations = params_.solver_iterations;
+  // Bullet's default solver mode makes one friction row per contact point, along the slip velocity of the moment
+  // (an arbitrary tangent at rest), so nothing resists sliding across it until the next step turns the row. A lying
+  // cylinder squeezed between the pads then rolls and walks out of the hand: of 45 top grasps of a lying 5 cm bottle
+  // (1.6 cm of depth, 0.4 rad of yaw, 50 N, 10 cm lift and 30 cm carry) 7 held with one direction and 45 with two,
+  // 10-11 and 45 for 6.5 cm cans; the 20-object physics benchmark ran within its noise either way.
+  if (params_.friction_directions == 2) next->world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
   next->scene = scene;
   const TableDescription& t = scene.table;
   Eigen::Isometry3d table_pose(

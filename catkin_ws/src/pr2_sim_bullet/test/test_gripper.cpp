@@ -254,6 +254,52 @@ objects:
   EXPECT_GT(w.objectPose("milk_carton").translation().z(), 0.95) << "the carton fell";
 }
 
+TEST(Hand, HoldsALyingBottleGraspedFromTheTopThroughTheLiftAndCarry) {
+  // The piles' vitamin bottle (5 cm, 150 g) lying on the table, grasped from the top across its axis as the pick
+  // executive does, squeezed at 50 N, lifted 10 cm and carried 30 cm along its axis. With one friction row per
+  // contact (Bullet's default) it rolled out between the pads in 38 of 45 such grasps; with two it stays.
+  const char* scene = R"(
+table: {height: 0.75, centre: [0.6, 0.0], size: [1.2, 0.8]}
+objects:
+  - name: vitamin_bottle
+    shape: cylinder
+    size: {diameter: 0.05, height: 0.09}
+    mass: 0.15
+    friction: 0.6
+    pose: {xyz: [0.70, 0.11, 0.775], rpy: [1.5708, -0.6869, 1.5655]}
+)";
+  for (const double yaw : {-0.2, 0.0, 0.1}) {
+    for (const double tips : {0.008, 0.014}) {  // m, fingertips above the table
+      SCOPED_TRACE("yaw " + std::to_string(yaw) + ", tips " + std::to_string(tips));
+      // Gx down, Gy (closing) across the bottle, which lies along world x.
+      const Eigen::Isometry3d grasp = Eigen::Translation3d(0.71, 0.113, 0.75 + tips + 0.186) *
+                                      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY());
+      const Eigen::Isometry3d above = Eigen::Translation3d(0, 0, 0.1) * grasp;
+      auto world = gripperWorld(scene, above);
+      World& w = *world;
+      w.startMove(grasp, 0.1, true);
+      runMove(w, 5.0);
+      w.commandFingers(0.0, 20);
+      runFor(w, 2.0);
+      w.commandFingers(0.0, 50);
+      runFor(w, 1.0);
+      // Closed on the bottle: 5 cm across, up to 5.2 cm on the slant, less the pads' give.
+      ASSERT_GT(w.fingerStatus().gap, 0.043);
+      ASSERT_LT(w.fingerStatus().gap, 0.053);
+      const Eigen::Vector3d in_hand = w.palmPose().inverse() * w.objectPose("vitamin_bottle").translation();
+      w.startMove(above, 0.1, false);
+      runMove(w, 3.0);
+      w.startMove(above * Eigen::Translation3d(0, 0, 0.3), 0.1, false);  // along G z, the bottle's axis
+      runMove(w, 5.0);
+      runFor(w, 1.0);
+      const Eigen::Vector3d after = w.palmPose().inverse() * w.objectPose("vitamin_bottle").translation();
+      EXPECT_LT((after - in_hand).norm(), 0.005) << "the bottle moved in the hand";
+      EXPECT_GT(w.objectPose("vitamin_bottle").translation().z(), 0.86) << "the bottle fell";
+    }
+  }
+}
+
 TEST(Hand, PushingACanHighTipsItOver) {
   auto world = gripperWorld(kCanScene, palmAt(0.30, 0.0, 0.84));
   World& w = *world;
@@ -355,6 +401,9 @@ TEST(Hand, BadCommandsAndParametersAreRejectedAndTheHandKeepsItsState) {
   runFor(w, 0.5);
   EXPECT_LT((w.palmPose().translation() - Eigen::Vector3d(0.3, 0.0, 1.0)).norm(), 1e-3);
   EXPECT_NEAR(w.fingerStatus().gap, 0.09, 1e-3);
+  WorldParams three_rows;
+  three_rows.friction_directions = 3;
+  EXPECT_THROW(World(three_rows, HandParams()), std::invalid_argument);
   HandParams bad;
   bad.max_force = -1;
   try {

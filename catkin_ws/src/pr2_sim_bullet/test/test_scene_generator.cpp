@@ -45,8 +45,8 @@ TEST(SceneGenerator, PilesSettleOnTheTableInTheRegion) {
     const SceneDescription s = generatePile(seed, p);
     EXPECT_GE(s.objects.size(), 4u);  // an object that keeps rolling away is left out
     World world;
-    ASSERT_NO_THROW(world.load(s));  // loads and settles for 2 s
-    world.step(60);
+    ASSERT_NO_THROW(world.load(s));
+    world.step(240);  // 1 s: a lying can may still roll for a moment (rolling friction slows it)
     for (const ObjectDescription& o : s.objects) {
       const Eigen::Isometry3d pose = world.objectPose(o.name);
       EXPECT_GT(pose.translation().z(), p.table.height) << o.name;

@@ -20,8 +20,11 @@ namespace pr2_sim_bullet {
 struct WorldParams {
   double time_step = 1.0 / 240.0;  ///< s, fixed (determinism: same scene and steps give the same state)
   int solver_iterations = 20;      ///< Bullet sequential-impulse iterations per step
-  double gravity = 9.81;           ///< m/s^2 along -z
-  double table_thickness = 0.05;   ///< m
+  /// Tangent directions of friction per contact point: 2 (SOLVER_USE_2_FRICTION_DIRECTIONS) or Bullet's default 1,
+  /// which resists sliding only along the current slip direction (README, "Physics": held cylinders rolled out)
+  int friction_directions = 2;
+  double gravity = 9.81;          ///< m/s^2 along -z
+  double table_thickness = 0.05;  ///< m
   /// m; deeper overlaps at load time are an error in the scene (a settled pile rests with up to about 1.5 mm)
   double max_start_penetration = 0.002;
 };

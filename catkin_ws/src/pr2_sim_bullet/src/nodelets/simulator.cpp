@@ -129,7 +129,16 @@ Simulator::Simulator(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   // Bullet friction anchors on the fingertip pads (on by default): without them a heavy object held off its centre
   // creeps down the pads during a carry (README, "Physics"). A parameter so that experiments can compare both.
   pnh_.param("friction_anchors", hand.friction_anchors, hand.friction_anchors);
-  world_ = std::make_unique<World>(WorldParams(), hand);
+  WorldParams physics;
+  // Friction rows per contact (2; 1 is Bullet's default, README "Physics"). A parameter so that experiments can
+  // compare both; World rejects anything else.
+  pnh_.param("friction_directions", physics.friction_directions, physics.friction_directions);
+  if (physics.friction_directions != 1 && physics.friction_directions != 2) {
+    ROS_ERROR("~friction_directions must be 1 or 2, not %d; using %d", physics.friction_directions,
+              WorldParams().friction_directions);
+    physics.friction_directions = WorldParams().friction_directions;
+  }
+  world_ = std::make_unique<World>(physics, hand);
   try {
     scene_ = loadSceneFile(scene_path);
   } catch (const SceneError& e) {
