@@ -32,8 +32,9 @@ struct GeneratorParams {
 /// Packed scene: upright objects at random positions and yaws whose bounding circles keep @p gap apart.
 SceneDescription generatePacked(uint32_t seed, const GeneratorParams& params = GeneratorParams());
 /// Pile scene: objects dropped one at a time with random orientation over random points of the region, each
-/// settled for pile_settle_time before the next; a drop that sends any object out of the region (or off the table)
-/// is retried, and after max_drops the object is left out. The scene holds the settled poses.
+/// settled for pile_settle_time before the next; a drop that sends any object out of the region (or off the table),
+/// or whose settled pile moves by 1 cm or more when loaded afresh from its poses, is retried, and after max_drops
+/// the object is left out. The scene holds the settled poses.
 SceneDescription generatePile(uint32_t seed, const GeneratorParams& params = GeneratorParams());
 
 }  // namespace pr2_sim_bullet
