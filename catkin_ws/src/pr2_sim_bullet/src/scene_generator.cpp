@@ -130,10 +130,9 @@ SceneDescription generatePile(uint32_t seed, const GeneratorParams& p) {
       }
       if (!all_in) continue;
       // The scene is loaded from these poses, without the velocities and contacts they settled with: a can resting
-      // against a box can start rolling again from them. Loaded afresh it must stay within 1 cm for as long again.
-      trial.settle_time = 0.0;
+      // against a box can start rolling again from them. Loaded afresh (and settled as long again) it must stay
+      // within 1 cm.
       world.load(trial);
-      world.step(static_cast<int>(std::ceil(p.pile_settle_time / world.params().time_step)));
       bool still = true;
       for (const ObjectDescription& placed : trial.objects) {
         const Eigen::Isometry3d now = world.objectPose(placed.name);
