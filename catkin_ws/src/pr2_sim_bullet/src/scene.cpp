@@ -121,6 +121,11 @@ ObjectDescription parseObject(const YAML::Node& node, const std::string& where, 
     }
     const double d = positive(s["diameter"], at + ".size.diameter");
     o.size = Eigen::Vector3d(d, d, positive(s["height"], at + ".size.height"));
+    if (s["inner_diameter"]) {
+      const double inner = positive(s["inner_diameter"], at + ".size.inner_diameter");
+      if (inner >= d) throw SceneError(at + ".size.inner_diameter: must be less than the diameter");
+      makeHollowCylinder(o, inner);
+    }
   } else if (shape == "sphere") {
     o.shape = ShapeType::kSphere;
     const YAML::Node s = node["size"];
@@ -152,6 +157,26 @@ ObjectDescription parseObject(const YAML::Node& node, const std::string& where, 
 }
 
 }  // namespace
+
+void makeHollowCylinder(ObjectDescription& o, double inner_diameter) {
+  if (o.shape != ShapeType::kCylinder) throw SceneError(o.name + ": only a cylinder can be hollow");
+  if (!(inner_diameter > 0 && inner_diameter < o.size.x())) {
+    throw SceneError(o.name + ": the inner diameter must lie between 0 and the diameter");
+  }
+  const double outer = 0.5 * o.size.x(), inner = 0.5 * inner_diameter;
+  o.inner_diameter = inner_diameter;
+  o.collision_parts.clear();
+  for (int k = 0; k < kHollowCylinderSegments; ++k) {
+    const double a = 2.0 * M_PI * k / kHollowCylinderSegments;
+    ShapePart part;
+    part.shape = ShapeType::kBox;
+    // As long as the outer 16-gon's side, so that neighbours meet at the outer surface (they overlap inside).
+    part.size = Eigen::Vector3d(outer - inner, 2.0 * outer * std::tan(M_PI / kHollowCylinderSegments), o.size.z());
+    part.origin = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(0.5 * (outer + inner), 0, 0);
+    o.collision_parts.push_back(part);
+  }
+  o.visual_parts = o.collision_parts;
+}
 
 BinDescription defaultBin(const TableDescription& table) {
   BinDescription bin;
@@ -265,7 +290,9 @@ std::string sceneToYaml(const SceneDescription& scene) {
     } else if (o.shape == ShapeType::kBox) {
       out << "    shape: box\n    size: [" << n(o.size.x()) << ", " << n(o.size.y()) << ", " << n(o.size.z()) << "]\n";
     } else if (o.shape == ShapeType::kCylinder) {
-      out << "    shape: cylinder\n    size: {diameter: " << n(o.size.x()) << ", height: " << n(o.size.z()) << "}\n";
+      out << "    shape: cylinder\n    size: {diameter: " << n(o.size.x()) << ", height: " << n(o.size.z());
+      if (o.inner_diameter > 0) out << ", inner_diameter: " << n(o.inner_diameter);
+      out << "}\n";
     } else {
       out << "    shape: sphere\n    size: {diameter: " << n(o.size.x()) << "}\n";
     }

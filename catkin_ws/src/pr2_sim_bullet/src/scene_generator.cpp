@@ -42,6 +42,9 @@ std::vector<ObjectDescription> draw(std::mt19937& rng, int count) {
 
 std::vector<ObjectDescription> householdObjects() {
   using V = Eigen::Vector3d;
+  // A roll of tape on a 3-inch (7.6 cm) core, which a finger fits into.
+  ObjectDescription duct_tape = make("duct_tape", ShapeType::kCylinder, V(0.12, 0.12, 0.05), 0.3, V(0.6, 0.6, 0.6));
+  makeHollowCylinder(duct_tape, 0.076);
   return {
       make("soup_can", ShapeType::kCylinder, V(0.065, 0.065, 0.10), 0.305, V(0.8, 0.15, 0.1)),  // paper: 305 g
       make("soda_can", ShapeType::kCylinder, V(0.066, 0.066, 0.122), 0.37, V(0.7, 0.1, 0.1)),
@@ -51,7 +54,7 @@ std::vector<ObjectDescription> householdObjects() {
       make("tea_box", ShapeType::kBox, V(0.16, 0.075, 0.13), 0.25, V(0.85, 0.7, 0.4)),
       make("spam_can", ShapeType::kBox, V(0.10, 0.06, 0.085), 0.34, V(0.2, 0.3, 0.7)),  // paper: 340 g
       make("eraser", ShapeType::kBox, V(0.13, 0.05, 0.03), 0.05, V(0.2, 0.2, 0.2)),
-      make("duct_tape", ShapeType::kCylinder, V(0.12, 0.12, 0.05), 0.3, V(0.6, 0.6, 0.6)),
+      duct_tape,
       make("vitamin_bottle", ShapeType::kCylinder, V(0.05, 0.05, 0.09), 0.15, V(0.95, 0.95, 0.8)),
       make("foam_ball", ShapeType::kSphere, V(0.04, 0.04, 0.04), 0.01, V(0.9, 0.9, 0.2)),  // paper: 4 cm
   };

@@ -223,6 +223,56 @@ TEST(Scene, ConvexDecompositionKeepsAGrooveOpen) {
       std::string::npos);
 }
 
+TEST(Scene, HollowCylindersKeepTheirHoleOpen) {
+  // A roll of tape lying on the table and a ball dropped over its middle: a solid cylinder holds the ball on top,
+  // the hollow one lets it through to the table.
+  auto ballHeight = [](const std::string& size) {
+    const std::string text =
+        "table: {height: 0.75, centre: [0.5, 0.0], size: [1.0, 0.6]}\nobjects:\n"
+        "  - {name: tape, shape: cylinder, size: {" +
+        size +
+        "}, mass: 0.3, pose: {xyz: [0.5, 0, 0.775]}}\n"
+        "  - {name: ball, shape: sphere, size: {diameter: 0.04}, mass: 0.02, pose: {xyz: [0.5, 0, 0.85]}}\n";
+    const SceneDescription scene = parseScene(text, "tape.yaml");
+    World world;
+    world.load(scene);
+    world.step(480);
+    EXPECT_NEAR(world.objectPose("tape").translation().z(), 0.775, 0.002) << size;
+    return world.objectPose("ball").translation().z();
+  };
+  EXPECT_NEAR(ballHeight("diameter: 0.12, height: 0.05"), 0.75 + 0.05 + 0.02, 0.003);
+  EXPECT_NEAR(ballHeight("diameter: 0.12, height: 0.05, inner_diameter: 0.076"), 0.75 + 0.02, 0.003);
+
+  const SceneDescription s = parseScene(
+      "objects:\n  - {name: t, shape: cylinder, size: {diameter: 0.12, height: 0.05, inner_diameter: 0.076}, "
+      "pose: {xyz: [0, 0, 1]}}\n",
+      "t.yaml");
+  const ObjectDescription& tape = s.objects[0];
+  EXPECT_DOUBLE_EQ(tape.inner_diameter, 0.076);
+  ASSERT_EQ(tape.collision_parts.size(), static_cast<size_t>(kHollowCylinderSegments));
+  EXPECT_EQ(tape.visual_parts.size(), tape.collision_parts.size());
+  for (const ShapePart& part : tape.collision_parts) {
+    // Every segment's inner face touches the inner circle and its outer face the outer one.
+    const double r = part.origin.translation().head<2>().norm();
+    EXPECT_NEAR(r - 0.5 * part.size.x(), 0.038, 1e-9);
+    EXPECT_NEAR(r + 0.5 * part.size.x(), 0.06, 1e-9);
+    EXPECT_DOUBLE_EQ(part.size.z(), 0.05);
+  }
+  const SceneDescription back = parseScene(sceneToYaml(s), "back.yaml");
+  EXPECT_DOUBLE_EQ(back.objects[0].inner_diameter, 0.076);
+  EXPECT_EQ(back.objects[0].collision_parts.size(), tape.collision_parts.size());
+
+  const std::string too_wide = errorOf(
+      "objects:\n  - {name: t, shape: cylinder, size: {diameter: 0.1, height: 0.05, inner_diameter: 0.1}, pose: "
+      "{xyz: [0, 0, 1]}}\n");
+  EXPECT_NE(too_wide.find("objects[0] (t).size.inner_diameter: must be less than the diameter"), std::string::npos)
+      << too_wide;
+  ObjectDescription box;
+  box.shape = ShapeType::kBox;
+  box.size = Eigen::Vector3d(0.1, 0.1, 0.1);
+  EXPECT_THROW(makeHollowCylinder(box, 0.05), SceneError);
+}
+
 TEST(Scene, BinDefaultsBesideTheTableAndCanBeMovedOrRemoved) {
   const SceneDescription s = parseScene(kBox, "box.yaml");
   ASSERT_TRUE(s.bin.enabled);

@@ -49,9 +49,12 @@ struct ObjectDescription {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: x y z extents; cylinder: diameter, diameter, height
                                                    ///< (axis z); sphere: diameter (all three); mesh: the extents of
                                                    ///< its bounding box, m
-  std::shared_ptr<const TriangleMesh> mesh;        ///< kMesh only: the surface, in the object frame
-  std::string mesh_path;                           ///< kMesh only: the file it came from
-  bool decompose = false;                          ///< kMesh only: collide as convex pieces (HACD), not one hull
+  /// Cylinders only, m: 0 for a solid cylinder; between 0 and the diameter for a hollow one (a roll of tape), which
+  /// then collides and renders as its collision_parts and visual_parts (makeHollowCylinder).
+  double inner_diameter = 0;
+  std::shared_ptr<const TriangleMesh> mesh;  ///< kMesh only: the surface, in the object frame
+  std::string mesh_path;                     ///< kMesh only: the file it came from
+  bool decompose = false;                    ///< kMesh only: collide as convex pieces (HACD), not one hull
   /// Objects given as URDF files: the link's collision and visual parts (then shape, size and mesh describe only
   /// their bounding box, for placing the object).
   std::vector<ShapePart> collision_parts, visual_parts;
@@ -63,6 +66,21 @@ struct ObjectDescription {
   Eigen::Vector3d colour = Eigen::Vector3d(0.7, 0.7, 0.7);  ///< RGB in [0, 1]
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();   ///< world_from_object (object centred at its origin)
 };
+
+/// Segments of a hollow cylinder's wall (makeHollowCylinder).
+constexpr int kHollowCylinderSegments = 16;
+
+/**
+ * @brief Makes the cylinder @p o hollow with @p inner_diameter (0 < inner_diameter < o.size.x(), m): its collision and
+ * visual parts become kHollowCylinderSegments boxes as thick as the wall and as tall as the cylinder, their outer
+ * faces the 16-gon around the outer diameter and their inner faces the one around the inner diameter.
+ *
+ * Boxes rather than a triangle mesh because Bullet collides a moving mesh as its convex hull, which fills the hole
+ * (a decomposition works, but gives pieces that depend on HACD's parameters); a finger fits in the hole of the
+ * paper's roll of duct tape, and the hole is what a hand grasps it by. Throws SceneError when @p o is no cylinder or
+ * @p inner_diameter is out of range.
+ */
+void makeHollowCylinder(ObjectDescription& o, double inner_diameter);
 
 /// The table: a static box whose top face is at `height`, centred at (x, y).
 struct TableDescription {
