@@ -48,6 +48,10 @@ max_outside_region: 0.25
 # turned further approaches across the depth the camera did not see (the tea box with the soup can: every grasp
 # turned 53-101 deg failed). Top grasps turn no approach. 3.1416: unbounded, the paper's search.
 max_approach_turn: 0.8727
+# Ours: when no descent ends viable, the lowest-cost viable pose the search scored on its way (a start, a slide step,
+# a probe) is the result: collision is a soft cost term, and descents from viable starts can all end a few points
+# inside an object (the tape roll grasped by its wall: 3 of 10 flat positions had no viable grasp). false: the paper's.
+viable_fallback: true
 # Cloud: 3 mm voxels, 5 mm table margin, clouds older than 2 s are stale.
 voxel_size: 0.003
 table_margin: 0.005

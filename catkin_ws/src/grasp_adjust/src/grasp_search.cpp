@@ -582,6 +582,26 @@ SearchOutcome search(GraspEvaluator& ev, SearchMode mode, const SearchParams& gi
     });
     if (!duplicate) out.results.push_back(r);
   }
+  if (out.results.empty() && params.viable_fallback) {
+    // The viable poses scored on the way, best first; the region test gathers points, so it runs in that order.
+    std::vector<const GraspResult*> seen;
+    for (const GraspResult& r : memo.results()) {
+      if (isViable(r.features, params) && params.yawAllowed(r.offset.yaw) &&
+          params.pivotAllowed(ev.frame().pivotWorld() + r.offset.translation)) {
+        seen.push_back(&r);
+      }
+    }
+    std::sort(seen.begin(), seen.end(), [](const GraspResult* a, const GraspResult* b) { return a->cost < b->cost; });
+    for (const GraspResult* r : seen) {
+      if (!holdsTheRegion(ev, r->offset, params)) continue;
+      GraspResult kept = *r;
+      kept.pose = ev.frame().pose(kept.offset);
+      kept.viable = true;
+      out.results.push_back(kept);
+      out.fallback = true;
+      break;
+    }
+  }
   out.evaluations = ev.evaluations() - evals_before;
   out.revisits = memo.hits();
   return out;

@@ -816,3 +816,54 @@ TEST(PoseMemo, KeepsEveryResultThroughGrowthAndMeetsRoundedKeys) {
   EXPECT_EQ(memo.find(offset(5), false)->cost, -1.0);
   EXPECT_EQ(memo.hits(), static_cast<size_t>(n));
 }
+
+namespace {
+/// A roll of tape lying on the table at (x, y): 16 boxes around a 7.6 cm hole, 12 cm across and 5 cm high, turned
+/// @p yaw (as pr2_sim_bullet's hollow cylinders).
+Scene tapeRoll(double x, double y, double yaw) {
+  Scene scene;
+  const double outer = 0.06, inner = 0.038;
+  for (int k = 0; k < 16; ++k) {
+    const double a = yaw + 2.0 * M_PI * k / 16;
+    const double r = 0.5 * (outer + inner);
+    scene.shapes.push_back(boxOnTable(x + r * std::cos(a), y + r * std::sin(a), a,
+                                      Eigen::Vector3d(outer - inner, 2.0 * outer * std::tan(M_PI / 16), 0.05)));
+  }
+  return scene;
+}
+}  // namespace
+
+TEST(Search, ViableFallbackKeepsTheBestViablePoseWhenNoDescentEndsViable) {
+  // A roll of tape grasped by its wall, one finger in the hole: a narrow basin, out of which the descents of some
+  // placements all end a few points inside the wall (collision is a soft cost term). The poses scored on the way
+  // held viable grasps of the wall.
+  int rescued = 0;
+  for (int i = 0; i < 12; ++i) {
+    const double yaw = 0.07 * i, dx = 0.004 * (i % 5) - 0.008, dy = 0.003 * (i % 3);
+    const Scene scene = tapeRoll(dx, dy, yaw);
+    const Eigen::Isometry3d intended = topGrasp({0.0, 0.0, 0.03}, 0.3 * i);
+    SearchParams paper;
+    paper.viable_fallback = false;
+    const SearchRun without = runSearch(scene, intended, SearchMode::kGlobal, paper);
+    const SearchRun with = runSearch(scene, intended, SearchMode::kGlobal);
+    ASSERT_FALSE(with.outcome.results.empty()) << "placement " << i;
+    const GraspResult& best = with.outcome.results.front();
+    EXPECT_TRUE(best.viable);
+    EXPECT_EQ(best.features.collision_points, 0u) << "placement " << i;
+    EXPECT_GE(best.features.space_points, 15u);
+    const Eigen::Vector3d pivot = best.pose * kPivotG;
+    const double r = (pivot.head<2>() - Eigen::Vector2d(dx, dy)).norm();
+    EXPECT_GT(r, 0.036) << "placement " << i << ": the grasp point lies on the wall";
+    EXPECT_LT(r, 0.062) << "placement " << i;
+    EXPECT_EQ(with.outcome.fallback, without.outcome.results.empty()) << "placement " << i;
+    if (!without.outcome.results.empty()) {
+      // A descent ended viable: the search is the paper's.
+      ASSERT_EQ(with.outcome.results.size(), without.outcome.results.size());
+      EXPECT_TRUE(best.pose.isApprox(without.outcome.results.front().pose));
+    } else {
+      ++rescued;
+      EXPECT_EQ(with.outcome.results.size(), 1u);
+    }
+  }
+  EXPECT_GE(rescued, 1) << "no placement needed the fallback: the test no longer covers it";
+}

@@ -112,6 +112,14 @@ struct SearchParams {
   /// closed on a corner or on nothing, the box 13 cm long where the fingers open 9; the 17 that succeeded turned
   /// at most 48 deg). The paper's start yaws lie 45 deg off; pi: unbounded, the paper's search.
   double max_approach_turn = 50.0 * M_PI / 180.0;
+  /// Ours: when no descent ends viable, the result is the lowest-cost viable pose the search scored on its way (a
+  /// start, a step of its slide, a probe), if any. Collision is a soft term of the cost (a point costs 1, while the
+  /// normals of 50 target points are worth up to -15), so descents from viable starts can all end a few points inside
+  /// an object; viability is the hard test. Measured on a roll of tape lying flat, whose wall a grasp holds with one
+  /// finger in its 7.6 cm hole: 3 of 10 positions in the simulator ended NO_VIABLE_GRASP, although 9 of 75 poses on a
+  /// grid like the global one were viable when scored alone (score_grasp). false: the paper's search (the descents'
+  /// ends only).
+  bool viable_fallback = true;
   /// True when @p pivot (world) may be taken: the region is empty, or it holds the pivot.
   bool pivotAllowed(const Eigen::Vector3d& pivot) const {
     return pivot_region.isEmpty() || pivot_region.contains(pivot);
@@ -144,6 +152,8 @@ struct SearchOutcome {
   /// Descents that ended on a pose viable but for max_outside_region (more of its held points outside the pivot
   /// region than allowed): the count that tells a caller why an aimed search found nothing.
   size_t outside_region = 0;
+  /// The one result is SearchParams::viable_fallback's: a pose scored on the way, no descent ended viable.
+  bool fallback = false;
   bool cancelled = false;
 };
 
@@ -227,6 +237,8 @@ class PoseMemo {
   /// Stores the result at @p s.
   const GraspResult& put(const PoseOffset& s, const GraspResult& r);
   size_t hits() const { return hits_; }
+  /// Every stored result, in the order stored.
+  const std::deque<GraspResult>& results() const { return results_; }
 
  private:
   using Key = std::array<long long, 4>;

@@ -103,6 +103,7 @@ void AdjustGraspServer::reconfigure(AdjustGraspConfig& c, uint32_t) {
   s.face_radius = c.face_radius;
   s.max_outside_region = c.max_outside_region;
   s.max_approach_turn = c.max_approach_turn;
+  s.viable_fallback = c.viable_fallback;
   const std::string problem = validate(s);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!problem.empty()) {
@@ -283,9 +284,11 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
   const auto viable = [&mode](const SearchOutcome& o) {
     return !o.results.empty() && (mode == SearchMode::kSinglePose || o.results.front().viable);
   };
+  // A result that no descent reached (SearchParams::viable_fallback) is kept only if re-centring finds no better.
+  const auto descended = [&viable](const SearchOutcome& o) { return viable(o) && !o.fallback; };
   std::string recentred;
   Eigen::Isometry3d moved;
-  if (!viable(job.outcome) && mode == SearchMode::kGlobal && search_params.recentre &&
+  if (!descended(job.outcome) && mode == SearchMode::kGlobal && search_params.recentre &&
       recentredIntended(*prepared, frame, search_params, &moved)) {
     // Once more on a grid centred on the nearest object; its own crop, so the search stays exact there.
     const PoseFrame moved_frame(moved, frame.pivotG());
@@ -295,14 +298,18 @@ AdjustGraspServer::Job AdjustGraspServer::run(const geometry_msgs::PoseStamped& 
     if (second.cancelled) return fail(AdjustGraspResult::PREEMPTED, "preempted");
     recentred = "; the grid re-centred " + std::to_string(static_cast<int>(std::lround(shift * 1000))) +
                 " mm away on the nearest object found nothing either";
-    if (viable(second)) {
-      ROS_INFO("grasp_adjust: no viable grasp on the first grid; re-centred %.0f mm away on the nearest object",
-               shift * 1e3);
+    if (descended(second) || (viable(second) && !viable(job.outcome))) {
+      ROS_INFO("grasp_adjust: no viable grasp on the first grid; re-centred %.0f mm away on the nearest object%s",
+               shift * 1e3, second.fallback ? " (a pose scored on the way: no descent ended viable)" : "");
       second.evaluations += job.outcome.evaluations;
       job.outcome = std::move(second);
       job.evaluator = std::move(evaluator);
       return job;
     }
+  }
+  if (viable(job.outcome) && job.outcome.fallback) {
+    ROS_INFO("grasp_adjust: no descent ended viable; the result is the best viable pose scored on the way (cost %.3f)",
+             job.outcome.results.front().cost);
   }
   if (!viable(job.outcome)) {
     return fail(
