@@ -1,6 +1,7 @@
 # Generated: generate_scene packed 102 2 (household objects of the paper's list,
 # 2 placed).
 table: {height: 0.75, centre: [0.6, 0], size: [1.2, 0.8], friction: 1}
+bin: {centre: [0.6, -0.65], size: [0.36, 0.36], rim_height: 0.55, depth: 0.25}
 settle_time: 1
 objects:
   - name: spam_can_0

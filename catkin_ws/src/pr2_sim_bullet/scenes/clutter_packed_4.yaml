@@ -1,6 +1,7 @@
 # Generated: generate_scene packed 104 4 (household objects of the paper's list,
 # 4 placed).
 table: {height: 0.75, centre: [0.6, 0], size: [1.2, 0.8], friction: 1}
+bin: {centre: [0.6, -0.65], size: [0.36, 0.36], rim_height: 0.55, depth: 0.25}
 settle_time: 1
 objects:
   - name: soda_can_0
@@ -26,7 +27,7 @@ objects:
     pose: {xyz: [0.4936380353588604, 0.12202223021770803, 0.845], rpy: [3.141592653589793, -3.141592653589793, 0.4323139547299948]}
   - name: duct_tape_3
     shape: cylinder
-    size: {diameter: 0.12, height: 0.05}
+    size: {diameter: 0.12, height: 0.05, inner_diameter: 0.076}
     mass: 0.3
     friction: 0.6
     colour: [0.6, 0.6, 0.6]

@@ -1,6 +1,7 @@
 # Generated: generate_scene packed 106 6 (household objects of the paper's list,
 # 6 placed).
 table: {height: 0.75, centre: [0.6, 0], size: [1.2, 0.8], friction: 1}
+bin: {centre: [0.6, -0.65], size: [0.36, 0.36], rim_height: 0.55, depth: 0.25}
 settle_time: 1
 objects:
   - name: bandaid_box_0
@@ -40,7 +41,7 @@ objects:
     pose: {xyz: [0.44082319313165574, -0.1555178725168651, 0.815], rpy: [3.141592653589793, -3.141592653589793, 2.7331050071525276]}
   - name: duct_tape_5
     shape: cylinder
-    size: {diameter: 0.12, height: 0.05}
+    size: {diameter: 0.12, height: 0.05, inner_diameter: 0.076}
     mass: 0.3
     friction: 0.6
     colour: [0.6, 0.6, 0.6]
